@@ -1,0 +1,707 @@
+/* ----------------------------------------------------------------------
+   runwaydem - bonded discrete elements for runway penetration, on LAMMPS
+   bond_style bpm/mohr (doc/bond_bpm_mohr.md)
+
+   Equation numbers refer to the reference study (doc/material.md):
+     normal spring       Fn = Kn Xn, Xn = r - r0 (tension > 0), break Xn > Xb
+     shear spring        Fs = Ks Xs, Xs accumulated in the contact plane
+     shear strength      Fs_max = Fs0 - mu_p Fn                        (5)
+     macro -> micro      Eqs. (7)-(11) with d = r_i + r_j of each bond
+------------------------------------------------------------------------- */
+
+#include "bond_bpm_mohr.h"
+
+#include "material.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_bond_history.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+static constexpr double EPSILON = 1e-10;
+static constexpr double DT_FRACTION = 0.2;    // recommended dt = 0.2 sqrt(m_eff / Kn)_min
+
+/* ---------------------------------------------------------------------- */
+
+BondBPMMohr::BondBPMMohr(LAMMPS *_lmp) :
+    BondBPM(_lmp), mode(nullptr), kn(nullptr), ks(nullptr), xb(nullptr), fs0(nullptr),
+    mup(nullptr), E(nullptr), nu(nullptr), ft(nullptr), fc(nullptr), mu(nullptr),
+    betan(nullptr), betat(nullptr)
+{
+  partial_flag = 1;
+  writedata = 1;
+  rot_flag = 0;
+
+  // history: [0] reference length r0, [1..3] shear displacement vector Xs
+  nhistory = 4;
+  update_flag = 1;
+  id_fix_bond_history = utils::strdup("HISTORY_BPM_MOHR");
+
+  single_extra = 3;
+  svector = new double[3];
+
+  nbroken_local[0] = nbroken_local[1] = nbroken_local[2] = 0.0;
+  omega2_max = 0.0;
+  break_mode = break_fn = break_fs = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+BondBPMMohr::~BondBPMMohr()
+{
+  delete[] svector;
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(mode);
+    memory->destroy(kn);
+    memory->destroy(ks);
+    memory->destroy(xb);
+    memory->destroy(fs0);
+    memory->destroy(mup);
+    memory->destroy(E);
+    memory->destroy(nu);
+    memory->destroy(ft);
+    memory->destroy(fc);
+    memory->destroy(mu);
+    memory->destroy(betan);
+    memory->destroy(betat);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   micro parameters of one bond of type t between atoms i and j
+   MACRO: Eqs. (7)-(10) scale with the bond's mean diameter d = r_i + r_j
+------------------------------------------------------------------------- */
+
+inline void BondBPMMohr::bond_params(int t, int i, int j, double &kn_b, double &ks_b,
+                                     double &xb_b, double &fs0_b, double &mup_b) const
+{
+  if (mode[t] == MACRO) {
+    const double d = atom->radius[i] + atom->radius[j];
+    kn_b = kn[t] * d;
+    ks_b = ks[t] * d;
+    xb_b = xb[t] * d;
+    fs0_b = fs0[t] * d * d;
+  } else {
+    kn_b = kn[t];
+    ks_b = ks[t];
+    xb_b = xb[t];
+    fs0_b = fs0[t];
+  }
+  mup_b = mup[t];
+}
+
+/* ---------------------------------------------------------------------- */
+
+inline double BondBPMMohr::reduced_mass(int i, int j) const
+{
+  double mi, mj;
+  if (atom->rmass) {
+    mi = atom->rmass[i];
+    mj = atom->rmass[j];
+  } else {
+    mi = atom->mass[atom->type[i]];
+    mj = atom->mass[atom->type[j]];
+  }
+  return mi * mj / (mi + mj);
+}
+
+/* ----------------------------------------------------------------------
+   store reference length of a bond created after the first run, zero Xs
+------------------------------------------------------------------------- */
+
+double BondBPMMohr::store_bond(int n, int i, int j)
+{
+  double **x = atom->x;
+  double **bondstore = fix_bond_history->bondstore;
+  tagint *tag = atom->tag;
+
+  double delx = x[i][0] - x[j][0];
+  double dely = x[i][1] - x[j][1];
+  double delz = x[i][2] - x[j][2];
+  const double r = sqrt(delx * delx + dely * dely + delz * delz);
+  bondstore[n][0] = r;
+  bondstore[n][1] = bondstore[n][2] = bondstore[n][3] = 0.0;
+
+  if (i < atom->nlocal) {
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_atom[i][m] == tag[j]) {
+        fix_bond_history->update_atom_value(i, m, 0, r);
+        for (int k = 1; k < 4; k++) fix_bond_history->update_atom_value(i, m, k, 0.0);
+      }
+    }
+  }
+  if (j < atom->nlocal) {
+    for (int m = 0; m < atom->num_bond[j]; m++) {
+      if (atom->bond_atom[j][m] == tag[i]) {
+        fix_bond_history->update_atom_value(j, m, 0, r);
+        for (int k = 1; k < 4; k++) fix_bond_history->update_atom_value(j, m, k, 0.0);
+      }
+    }
+  }
+  return r;
+}
+
+/* ----------------------------------------------------------------------
+   store reference lengths of all bonds, called once at the first run
+------------------------------------------------------------------------- */
+
+void BondBPMMohr::store_data()
+{
+  double **x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++) {
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_type[i][m] < 0) continue;
+      const int j = atom->map(atom->bond_atom[i][m]);
+      if (j == -1) error->one(FLERR, "Atom {} of a bpm/mohr bond is missing", atom->bond_atom[i][m]);
+      double delx = x[i][0] - x[j][0];
+      double dely = x[i][1] - x[j][1];
+      double delz = x[i][2] - x[j][2];
+      domain->minimum_image(delx, dely, delz);
+      const double r = sqrt(delx * delx + dely * dely + delz * delz);
+      fix_bond_history->update_atom_value(i, m, 0, r);
+      for (int k = 1; k < 4; k++) fix_bond_history->update_atom_value(i, m, k, 0.0);
+    }
+  }
+  fix_bond_history->post_neighbor();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondBPMMohr::compute(int eflag, int vflag)
+{
+  if (!fix_bond_history->stored_flag) {
+    fix_bond_history->stored_flag = true;
+    store_data();
+  }
+
+  if (hybrid_flag) fix_bond_history->compress_history();
+
+  ev_init(eflag, vflag);
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  tagint *tag = atom->tag;
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  const int shearupdate = update->setupflag ? 0 : 1;
+  const double dt = update->dt;
+  double **bondstore = fix_bond_history->bondstore;
+  const bool advice = update->setupflag != 0;
+  double w2max = 0.0;
+
+  for (int n = 0; n < nbondlist; n++) {
+    int type = bondlist[n][2];
+    if (type <= 0) continue;
+
+    // order by tag so both ranks of a split bond (newton off) compute identical numbers
+    int i1 = bondlist[n][0];
+    int i2 = bondlist[n][1];
+    if (tag[i2] < tag[i1]) std::swap(i1, i2);
+
+    double *hist = bondstore[n];
+    double r0 = hist[0];
+    if (r0 < EPSILON || std::isnan(r0)) r0 = store_bond(n, i1, i2);
+
+    double kn_b, ks_b, xb_b, fs0_b, mup_b;
+    bond_params(type, i1, i2, kn_b, ks_b, xb_b, fs0_b, mup_b);
+
+    const double delx = x[i1][0] - x[i2][0];
+    const double dely = x[i1][1] - x[i2][1];
+    const double delz = x[i1][2] - x[i2][2];
+    const double r = sqrt(delx * delx + dely * dely + delz * delz);
+    const double rinv = 1.0 / r;
+    const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
+
+    // normal spring: Xn = r - r0 (> 0 stretched), Fn = Kn Xn (tension positive)
+    const double xn = r - r0;
+    const double fn = kn_b * xn;
+
+    if (advice) {
+      const double w2 = kn_b / reduced_mass(i1, i2);
+      if (w2 > w2max) w2max = w2;
+    }
+
+    // lever arms from each centre to the contact point (split in proportion to radii)
+    double a1 = 0.5 * r, a2 = 0.5 * r;
+    if (radius) {
+      const double rs = radius[i1] + radius[i2];
+      a1 = r * radius[i1] / rs;
+      a2 = r * radius[i2] / rs;
+    }
+
+    // relative velocity of the contact point, split into normal and tangential parts
+    double vrx = v[i1][0] - v[i2][0];
+    double vry = v[i1][1] - v[i2][1];
+    double vrz = v[i1][2] - v[i2][2];
+    const double vn = vrx * nx + vry * ny + vrz * nz;
+    double vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
+    if (rot_flag) {
+      // v_c = v1 + w1 x (-a1 n) - v2 - w2 x (a2 n) = vr - (a1 w1 + a2 w2) x n
+      const double wx = a1 * omega[i1][0] + a2 * omega[i2][0];
+      const double wy = a1 * omega[i1][1] + a2 * omega[i2][1];
+      const double wz = a1 * omega[i1][2] + a2 * omega[i2][2];
+      vtx -= wy * nz - wz * ny;
+      vty -= wz * nx - wx * nz;
+      vtz -= wx * ny - wy * nx;
+    }
+
+    // shear displacement: rotate into the current contact plane keeping its
+    // magnitude, then add this step's tangential displacement
+    double sx = hist[1], sy = hist[2], sz = hist[3];
+    if (shearupdate) {
+      const double smag2 = sx * sx + sy * sy + sz * sz;
+      if (smag2 > 0.0) {
+        const double sdn = sx * nx + sy * ny + sz * nz;
+        sx -= sdn * nx;
+        sy -= sdn * ny;
+        sz -= sdn * nz;
+        const double snew2 = sx * sx + sy * sy + sz * sz;
+        if (snew2 > 0.0) {
+          const double scale = sqrt(smag2 / snew2);
+          sx *= scale;
+          sy *= scale;
+          sz *= scale;
+        }
+      }
+      sx += vtx * dt;
+      sy += vty * dt;
+      sz += vtz * dt;
+    }
+    const double fs = ks_b * sqrt(sx * sx + sy * sy + sz * sz);
+
+    // failure: tension first (Xn > Xb), then Mohr-Coulomb shear, Eq. (5)
+    if (break_flag) {
+      int failure = 0;
+      if (xn > xb_b)
+        failure = TENSION;
+      else if (fs > fs0_b - mup_b * fn)
+        failure = SHEAR;
+      if (failure) {
+        break_mode = failure;
+        break_fn = fn;
+        break_fs = fs;
+        if (newton_bond || i1 < nlocal) {
+          nbroken_local[0] += 1.0;
+          nbroken_local[failure] += 1.0;
+        }
+        bondlist[n][2] = 0;
+        process_broken(i1, i2);
+        continue;
+      }
+    }
+
+    if (shearupdate) {
+      hist[1] = sx;
+      hist[2] = sy;
+      hist[3] = sz;
+    }
+
+    // normal force on i1 along n, with optional damping gamma = 2 beta sqrt(K m_eff)
+    double fnorm = -fn;
+    double ftx = -ks_b * sx, fty = -ks_b * sy, ftz = -ks_b * sz;
+    if (betan[type] > 0.0 || betat[type] > 0.0) {
+      const double meff = reduced_mass(i1, i2);
+      fnorm -= 2.0 * betan[type] * sqrt(kn_b * meff) * vn;
+      const double gt = 2.0 * betat[type] * sqrt(ks_b * meff);
+      ftx -= gt * vtx;
+      fty -= gt * vty;
+      ftz -= gt * vtz;
+    }
+    const double fx = fnorm * nx + ftx;
+    const double fy = fnorm * ny + fty;
+    const double fz = fnorm * nz + ftz;
+
+    // torque of the tangential force about each centre: T = (contact - centre) x F
+    const double tx = ny * ftz - nz * fty;
+    const double ty = nz * ftx - nx * ftz;
+    const double tz = nx * fty - ny * ftx;
+
+    if (newton_bond || i1 < nlocal) {
+      f[i1][0] += fx;
+      f[i1][1] += fy;
+      f[i1][2] += fz;
+      if (rot_flag) {
+        torque[i1][0] -= a1 * tx;
+        torque[i1][1] -= a1 * ty;
+        torque[i1][2] -= a1 * tz;
+      }
+    }
+    if (newton_bond || i2 < nlocal) {
+      f[i2][0] -= fx;
+      f[i2][1] -= fy;
+      f[i2][2] -= fz;
+      if (rot_flag) {
+        torque[i2][0] -= a2 * tx;
+        torque[i2][1] -= a2 * ty;
+        torque[i2][2] -= a2 * tz;
+      }
+    }
+
+    if (evflag) {
+      const double ebond = 0.5 * kn_b * xn * xn + 0.5 * ks_b * (sx * sx + sy * sy + sz * sz);
+      ev_tally_xyz(i1, i2, nlocal, newton_bond, ebond, fx, fy, fz, delx, dely, delz);
+    }
+  }
+
+  if (hybrid_flag) fix_bond_history->uncompress_history();
+
+  if (advice) {
+    MPI_Allreduce(&w2max, &omega2_max, 1, MPI_DOUBLE, MPI_MAX, world);
+    timestep_advice();
+  }
+}
+
+/* ----------------------------------------------------------------------
+   rank 0 prints the critical time step of the stiffest bond once per run
+------------------------------------------------------------------------- */
+
+void BondBPMMohr::timestep_advice()
+{
+  if (omega2_max <= 0.0 || comm->me != 0) return;
+  const double tcrit = 1.0 / sqrt(omega2_max);
+  const double dt = update->dt;
+  utils::logmesg(lmp,
+                 "Bond bpm/mohr: min sqrt(m_eff/Kn) = {:.6g}; recommended timestep <= {:.6g} "
+                 "(current {:.6g}{})\n",
+                 tcrit, DT_FRACTION * tcrit, dt, dt > DT_FRACTION * tcrit ? ", TOO LARGE" : "");
+  if (dt > 2.0 * tcrit)
+    error->warning(FLERR, "Bond bpm/mohr: timestep {} exceeds the stability limit {} of the stiffest bond",
+                   dt, 2.0 * tcrit);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondBPMMohr::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->nbondtypes + 1;
+  memory->create(setflag, np1, "bond:setflag");
+  memory->create(mode, np1, "bond:mode");
+  memory->create(kn, np1, "bond:kn");
+  memory->create(ks, np1, "bond:ks");
+  memory->create(xb, np1, "bond:xb");
+  memory->create(fs0, np1, "bond:fs0");
+  memory->create(mup, np1, "bond:mup");
+  memory->create(E, np1, "bond:E");
+  memory->create(nu, np1, "bond:nu");
+  memory->create(ft, np1, "bond:ft");
+  memory->create(fc, np1, "bond:fc");
+  memory->create(mu, np1, "bond:mu");
+  memory->create(betan, np1, "bond:betan");
+  memory->create(betat, np1, "bond:betat");
+  for (int i = 1; i < np1; i++) {
+    setflag[i] = 0;
+    mode[i] = MICRO;
+    kn[i] = ks[i] = xb[i] = fs0[i] = mup[i] = 0.0;
+    E[i] = nu[i] = ft[i] = fc[i] = mu[i] = 0.0;
+    betan[i] = betat[i] = 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   bond_coeff N micro Kn Ks Xb Fs0 mu_p [damp beta_n beta_t]
+   bond_coeff N macro E nu ft fc mu     [damp beta_n beta_t]
+------------------------------------------------------------------------- */
+
+void BondBPMMohr::coeff(int narg, char **arg)
+{
+  if (narg < 2)
+    error->all(FLERR, "Incorrect args for bond_coeff bpm/mohr: expected N micro|macro and 5 values");
+  if (!allocated) allocate();
+
+  int ilo, ihi;
+  utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
+
+  const std::string kind = arg[1];
+  int m;
+  if (kind == "micro")
+    m = MICRO;
+  else if (kind == "macro")
+    m = MACRO;
+  else
+    error->all(FLERR, "Illegal bond_coeff bpm/mohr: unknown parameter form '{}' (use micro or macro)",
+               kind);
+  if (narg < 7)
+    error->all(FLERR, "Illegal bond_coeff bpm/mohr {}: expected 5 values, got {}", kind, narg - 2);
+
+  double val[5];
+  for (int k = 0; k < 5; k++) val[k] = utils::numeric(FLERR, arg[2 + k], false, lmp);
+
+  double bn = 0.0, bt = 0.0;
+  int iarg = 7;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "damp") == 0) {
+      if (iarg + 3 > narg)
+        error->all(FLERR, "Illegal bond_coeff bpm/mohr: damp needs two values (beta_n beta_t)");
+      bn = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      bt = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (bn < 0.0) error->all(FLERR, "Illegal bond_coeff bpm/mohr: damping ratio beta_n = {} < 0", bn);
+      if (bt < 0.0) error->all(FLERR, "Illegal bond_coeff bpm/mohr: damping ratio beta_t = {} < 0", bt);
+      iarg += 3;
+    } else
+      error->all(FLERR, "Illegal bond_coeff bpm/mohr: unknown keyword '{}'", arg[iarg]);
+  }
+
+  runwaydem::MicroScaling s;
+  if (m == MICRO) {
+    static const char *names[5] = {"Kn", "Ks", "Xb", "Fs0", "mu_p"};
+    if (val[0] <= 0.0) error->all(FLERR, "Illegal bond_coeff bpm/mohr micro: {} = {} must be > 0", names[0], val[0]);
+    if (val[1] < 0.0) error->all(FLERR, "Illegal bond_coeff bpm/mohr micro: {} = {} must be >= 0", names[1], val[1]);
+    if (val[2] <= 0.0) error->all(FLERR, "Illegal bond_coeff bpm/mohr micro: {} = {} must be > 0", names[2], val[2]);
+    if (val[3] <= 0.0) error->all(FLERR, "Illegal bond_coeff bpm/mohr micro: {} = {} must be > 0", names[3], val[3]);
+    if (val[4] < 0.0) error->all(FLERR, "Illegal bond_coeff bpm/mohr micro: {} = {} must be >= 0", names[4], val[4]);
+    s.kn1 = val[0];
+    s.ks1 = val[1];
+    s.xb1 = val[2];
+    s.fs01 = val[3];
+    s.mu_p = val[4];
+  } else {
+    runwaydem::MacroProperties p;
+    p.E = val[0];
+    p.nu = val[1];
+    p.ft = val[2];
+    p.fc = val[3];
+    p.mu = val[4];
+    const std::string msg = runwaydem::check_macro(p);
+    if (!msg.empty()) error->all(FLERR, "Illegal bond_coeff bpm/mohr macro: {}", msg);
+    s = runwaydem::micro_scaling(p);
+  }
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    mode[i] = m;
+    kn[i] = s.kn1;
+    ks[i] = s.ks1;
+    xb[i] = s.xb1;
+    fs0[i] = s.fs01;
+    mup[i] = s.mu_p;
+    if (m == MACRO) {
+      E[i] = val[0];
+      nu[i] = val[1];
+      ft[i] = val[2];
+      fc[i] = val[3];
+      mu[i] = val[4];
+    }
+    betan[i] = bn;
+    betat[i] = bt;
+    setflag[i] = 1;
+    count++;
+  }
+  if (count == 0) error->all(FLERR, "Incorrect bond type range '{}' for bond_coeff bpm/mohr", arg[0]);
+}
+
+/* ----------------------------------------------------------------------
+   check prerequisites; set the largest stretch the bonds allow
+------------------------------------------------------------------------- */
+
+void BondBPMMohr::init_style()
+{
+  BondBPM::init_style();
+
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Bond bpm/mohr requires ghost atoms store velocity: use comm_modify vel yes");
+
+  bool need_radius = false;
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    if (setflag[i] && mode[i] == MACRO) need_radius = true;
+  if (need_radius && !atom->radius_flag)
+    error->all(FLERR,
+               "Bond bpm/mohr macro coefficients need per-atom radius (atom style sphere or "
+               "bpm/sphere)");
+
+  rot_flag = (atom->omega_flag && atom->torque_flag) ? 1 : 0;
+  if (atom->radius_flag == 0 && rot_flag)
+    error->all(FLERR, "Bond bpm/mohr with rotating particles needs per-atom radius");
+
+  // communication cutoff: a bond can stretch by at most Xb before it breaks;
+  // the relative stretch Xb/r0 is largest for the smallest bonds, which in
+  // macro mode equals xb1 (Xb = xb1 d, r0 >= about d/2 for a dense packing)
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    if (!setflag[i]) continue;
+    const double stretch = (mode[i] == MACRO) ? 1.0 + 2.0 * xb[i] : 1.0;
+    if (stretch > max_stretch) max_stretch = stretch;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondBPMMohr::settings(int narg, char **arg)
+{
+  // The failure-record values 'mode', 'fn' and 'fs' extend the store/local
+  // list of BondBPM: parse them here as placeholders and patch the packers.
+  std::vector<std::string> args(arg, arg + narg);
+  std::vector<std::pair<int, FnPtrPack>> extra;
+  bool in_store = false;
+  int nval = 0, skip = 0;
+  for (auto &a : args) {
+    if (skip) {
+      skip--;
+      continue;
+    }
+    if (a == "store/local") {
+      in_store = true;
+      nval = 0;
+      skip = 2;
+      continue;
+    }
+    if (!in_store) continue;
+    if (a == "mode" || a == "fn" || a == "fs") {
+      FnPtrPack fp = (a == "mode") ? static_cast<FnPtrPack>(&BondBPMMohr::pack_mode)
+          : (a == "fn")            ? static_cast<FnPtrPack>(&BondBPMMohr::pack_fn)
+                                   : static_cast<FnPtrPack>(&BondBPMMohr::pack_fs);
+      extra.emplace_back(nval, fp);
+      a = "id1";
+      nval++;
+    } else if (a == "id1" || a == "id2" || a == "time" || a == "x" || a == "y" || a == "z" ||
+               a == "x/ref" || a == "y/ref" || a == "z/ref") {
+      nval++;
+    } else {
+      in_store = false;
+    }
+  }
+  std::vector<char *> argv2;
+  for (auto &a : args) argv2.push_back(&a[0]);
+
+  BondBPM::settings(narg, argv2.data());
+  for (auto &e : extra) pack_choice[e.first] = e.second;
+
+  for (int iarg : leftover_iarg)
+    error->all(FLERR, "Illegal bond_style bpm/mohr command: unknown keyword '{}'", arg[iarg]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondBPMMohr::pack_mode(int n, int, int)
+{
+  output_data[n] = break_mode;
+}
+
+void BondBPMMohr::pack_fn(int n, int, int)
+{
+  output_data[n] = break_fn;
+}
+
+void BondBPMMohr::pack_fs(int n, int, int)
+{
+  output_data[n] = break_fs;
+}
+
+/* ----------------------------------------------------------------------
+   rank 0 writes coefficients and broken-bond counts to the restart file
+------------------------------------------------------------------------- */
+
+void BondBPMMohr::write_restart(FILE *fp)
+{
+  BondBPM::write_restart(fp);
+  const int nt = atom->nbondtypes;
+  fwrite(&mode[1], sizeof(int), nt, fp);
+  for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat})
+    fwrite(&a[1], sizeof(double), nt, fp);
+  double counts[3];
+  MPI_Reduce(nbroken_local, counts, 3, MPI_DOUBLE, MPI_SUM, 0, world);
+  fwrite(counts, sizeof(double), 3, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondBPMMohr::read_restart(FILE *fp)
+{
+  BondBPM::read_restart(fp);
+  allocate();
+  const int nt = atom->nbondtypes;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &mode[1], sizeof(int), nt, fp, nullptr, error);
+    for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat})
+      utils::sfread(FLERR, &a[1], sizeof(double), nt, fp, nullptr, error);
+    utils::sfread(FLERR, nbroken_local, sizeof(double), 3, fp, nullptr, error);
+  } else {
+    nbroken_local[0] = nbroken_local[1] = nbroken_local[2] = 0.0;
+  }
+  MPI_Bcast(&mode[1], nt, MPI_INT, 0, world);
+  for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat})
+    MPI_Bcast(&a[1], nt, MPI_DOUBLE, 0, world);
+  for (int i = 1; i <= nt; i++) setflag[i] = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondBPMMohr::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    if (mode[i] == MACRO)
+      fprintf(fp, "%d macro %.15g %.15g %.15g %.15g %.15g damp %g %g\n", i, E[i], nu[i], ft[i],
+              fc[i], mu[i], betan[i], betat[i]);
+    else
+      fprintf(fp, "%d micro %.15g %.15g %.15g %.15g %.15g damp %g %g\n", i, kn[i], ks[i], xb[i],
+              fs0[i], mup[i], betan[i], betat[i]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   energy and normal force of one bond (the shear spring is in svector)
+------------------------------------------------------------------------- */
+
+double BondBPMMohr::single(int type, double rsq, int i, int j, double &fforce)
+{
+  fforce = 0.0;
+  if (type <= 0) return 0.0;
+
+  double r0 = 0.0, sx = 0.0, sy = 0.0, sz = 0.0;
+  for (int m = 0; m < atom->num_bond[i]; m++) {
+    if (atom->bond_atom[i][m] == atom->tag[j]) {
+      r0 = fix_bond_history->get_atom_value(i, m, 0);
+      sx = fix_bond_history->get_atom_value(i, m, 1);
+      sy = fix_bond_history->get_atom_value(i, m, 2);
+      sz = fix_bond_history->get_atom_value(i, m, 3);
+    }
+  }
+  double kn_b, ks_b, xb_b, fs0_b, mup_b;
+  bond_params(type, i, j, kn_b, ks_b, xb_b, fs0_b, mup_b);
+
+  const double r = sqrt(rsq);
+  const double xn = r - r0;
+  fforce = -kn_b * xn / r;
+  const double s2 = sx * sx + sy * sy + sz * sz;
+
+  svector[0] = r0;
+  svector[1] = ks_b * sqrt(s2);                    // |Fs|
+  svector[2] = fs0_b - mup_b * kn_b * xn;          // Fs_max, Eq. (5)
+  return 0.5 * kn_b * xn * xn + 0.5 * ks_b * s2;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *BondBPMMohr::extract(const char *str, int &dim)
+{
+  dim = 1;
+  if (strcmp(str, "kn") == 0) return (void *) kn;
+  if (strcmp(str, "ks") == 0) return (void *) ks;
+  if (strcmp(str, "xb") == 0) return (void *) xb;
+  if (strcmp(str, "fs0") == 0) return (void *) fs0;
+  if (strcmp(str, "mu_p") == 0) return (void *) mup;
+  if (strcmp(str, "mode") == 0) return (void *) mode;
+  dim = 0;
+  if (strcmp(str, "nbroken_local") == 0) return (void *) nbroken_local;
+  if (strcmp(str, "omega2_max") == 0) return (void *) &omega2_max;
+  return nullptr;
+}

@@ -1,0 +1,67 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   runwaydem - bonded discrete elements for runway penetration, on LAMMPS
+   bond_style bpm/mohr: breakable normal + shear spring bond with a
+   Mohr-Coulomb shear strength (doc/bond_bpm_mohr.md)
+------------------------------------------------------------------------- */
+
+#ifdef BOND_CLASS
+// clang-format off
+BondStyle(bpm/mohr,BondBPMMohr);
+// clang-format on
+#else
+
+#ifndef LMP_BOND_BPM_MOHR_H
+#define LMP_BOND_BPM_MOHR_H
+
+#include "bond_bpm.h"
+
+namespace LAMMPS_NS {
+
+class BondBPMMohr : public BondBPM {
+ public:
+  enum Mode { MICRO = 0, MACRO = 1 };
+  enum Failure { TENSION = 1, SHEAR = 2 };
+
+  BondBPMMohr(class LAMMPS *);
+  ~BondBPMMohr() override;
+  void compute(int, int) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  void settings(int, char **) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_data(FILE *) override;
+  double single(int, double, int, int, double &) override;
+  void *extract(const char *, int &) override;
+
+  // cumulative broken-bond counts on this rank: [0] total, [1] tension, [2] shear
+  double nbroken_local[3];
+  // largest Kn/m_eff over the bonds of this rank at the last setup (for time step advice)
+  double omega2_max;
+
+ protected:
+  int *mode;                                    // MICRO or MACRO per type
+  double *kn, *ks, *xb, *fs0, *mup;             // micro values, or per-unit-d scaling (MACRO)
+  double *E, *nu, *ft, *fc, *mu;                // macro inputs (MACRO only, for restart/data)
+  double *betan, *betat;                        // damping ratios
+  int rot_flag;                                 // particles carry omega/torque
+
+  // state of the bond being broken, read by the pack functions
+  double break_mode, break_fn, break_fs;
+
+  void allocate();
+  void store_data();
+  double store_bond(int, int, int);
+  void bond_params(int, int, int, double &, double &, double &, double &, double &) const;
+  double reduced_mass(int, int) const;
+  void timestep_advice();
+
+  void pack_mode(int, int, int);
+  void pack_fn(int, int, int);
+  void pack_fs(int, int, int);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

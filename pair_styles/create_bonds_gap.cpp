@@ -1,0 +1,214 @@
+/* ----------------------------------------------------------------------
+   runwaydem - bonded discrete elements for runway penetration, on LAMMPS
+   create_bonds/gap (doc/create_bonds_gap.md)
+
+   Bond I-J when  r_IJ - (R_I + R_J) <= g * d_IJ,  d_IJ = R_I + R_J
+   (the mean diameter of the pair), so the criterion scales with the
+   particle sizes of a graded packing; `create_bonds many` only knows r_IJ.
+------------------------------------------------------------------------- */
+
+#include "create_bonds_gap.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "special.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+
+static inline int sbmask(int j)
+{
+  return j >> SBBITS & 3;
+}
+
+/* ---------------------------------------------------------------------- */
+
+CreateBondsGap::CreateBondsGap(LAMMPS *lmp) :
+    Command(lmp), group1bit(0), group2bit(0), btype(0), gapfrac(0.0)
+{
+}
+
+/* ----------------------------------------------------------------------
+   create_bonds/gap group1 group2 btype g [map itype jtype btype] ... [special yes/no]
+------------------------------------------------------------------------- */
+
+void CreateBondsGap::command(int narg, char **arg)
+{
+  if (domain->box_exist == 0) error->all(FLERR, "create_bonds/gap command before simulation box is defined");
+  if (atom->molecular != Atom::MOLECULAR)
+    error->all(FLERR, "create_bonds/gap needs a molecular atom style with bonds (e.g. bpm/sphere)");
+  if (!atom->radius_flag) error->all(FLERR, "create_bonds/gap needs per-atom radius (atom style bpm/sphere)");
+  if (narg < 4) error->all(FLERR, "Illegal create_bonds/gap command: expected group1 group2 btype gap");
+
+  const int igroup = group->find(arg[0]);
+  if (igroup == -1) error->all(FLERR, "create_bonds/gap: cannot find group ID '{}'", arg[0]);
+  group1bit = group->bitmask[igroup];
+  const int jgroup = group->find(arg[1]);
+  if (jgroup == -1) error->all(FLERR, "create_bonds/gap: cannot find group ID '{}'", arg[1]);
+  group2bit = group->bitmask[jgroup];
+
+  btype = utils::inumeric(FLERR, arg[2], false, lmp);
+  if (btype <= 0 || btype > atom->nbondtypes)
+    error->all(FLERR, "create_bonds/gap: bond type {} is out of range 1-{}", btype, atom->nbondtypes);
+  gapfrac = utils::numeric(FLERR, arg[3], false, lmp);
+  if (gapfrac < 0.0 || gapfrac > 1.0)
+    error->all(FLERR, "create_bonds/gap: gap fraction {} must be in [0, 1]", gapfrac);
+
+  int specialflag = 1;
+  int iarg = 4;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "map") == 0) {
+      if (iarg + 4 > narg) error->all(FLERR, "create_bonds/gap: map needs itype jtype btype");
+      int it = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      int jt = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+      const int bt = utils::inumeric(FLERR, arg[iarg + 3], false, lmp);
+      if (it <= 0 || it > atom->ntypes)
+        error->all(FLERR, "create_bonds/gap: map atom type {} is out of range 1-{}", it, atom->ntypes);
+      if (jt <= 0 || jt > atom->ntypes)
+        error->all(FLERR, "create_bonds/gap: map atom type {} is out of range 1-{}", jt, atom->ntypes);
+      if (bt <= 0 || bt > atom->nbondtypes)
+        error->all(FLERR, "create_bonds/gap: map bond type {} is out of range 1-{}", bt, atom->nbondtypes);
+      if (it > jt) std::swap(it, jt);
+      typemap[{it, jt}] = bt;
+      iarg += 4;
+    } else if (strcmp(arg[iarg], "special") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "create_bonds/gap: special needs yes or no");
+      specialflag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else
+      error->all(FLERR, "create_bonds/gap: unknown keyword '{}'", arg[iarg]);
+  }
+
+  if (force->special_lj[1] != 0.0)
+    error->all(FLERR, "create_bonds/gap requires special_bonds lj 1-2 weight 0.0 (as BPM styles do)");
+  if (force->pair == nullptr) error->all(FLERR, "create_bonds/gap requires a pair style be defined");
+
+  // largest radius, hence the largest bonding distance (1 + g) (R_I + R_J)
+  double maxrad = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) maxrad = MAX(maxrad, atom->radius[i]);
+  double maxall;
+  MPI_Allreduce(&maxrad, &maxall, 1, MPI_DOUBLE, MPI_MAX, world);
+  const double rcut = (1.0 + gapfrac) * 2.0 * maxall;
+
+  const bigint nbonds_previous = atom->nbonds;
+
+  auto req = neighbor->add_request(this, "create_bonds/gap", NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
+  req->set_cutoff(rcut + neighbor->skin);
+  lmp->init();
+  if (rcut + neighbor->skin > comm->get_comm_cutoff())
+    error->all(FLERR,
+               "create_bonds/gap: bonding distance {} + skin exceeds the ghost cutoff {}; use "
+               "comm_modify cutoff {}",
+               rcut, comm->get_comm_cutoff(), rcut + 2.0 * neighbor->skin);
+
+  if (domain->triclinic) domain->x2lamda(atom->nlocal);
+  domain->pbc();
+  domain->reset_box();
+  comm->setup();
+  if (neighbor->style) neighbor->setup_bins();
+  comm->exchange();
+  comm->borders();
+  if (domain->triclinic) domain->lamda2x(atom->nlocal + atom->nghost);
+  neighbor->build(1);
+  auto list = neighbor->find_list(this);
+  neighbor->build_one(list);
+
+  tagint *tag = atom->tag;
+  int *mask = atom->mask;
+  int *type = atom->type;
+  double **x = atom->x;
+  double *radius = atom->radius;
+  int *num_bond = atom->num_bond;
+  int **bond_type = atom->bond_type;
+  tagint **bond_atom = atom->bond_atom;
+  const int newton_bond = force->newton_bond;
+  const int nlocal = atom->nlocal;
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      int j = jlist[jj];
+      const int special = sbmask(j);
+      j &= NEIGHMASK;
+      if (special) continue;    // already bonded (1-2 neighbour)
+      if (tag[i] == tag[j]) continue;
+      const int ok = ((mask[i] & group1bit) && (mask[j] & group2bit)) ||
+          ((mask[i] & group2bit) && (mask[j] & group1bit));
+      if (!ok) continue;
+
+      // distance computed identically for I-J and J-I
+      double delx, dely, delz;
+      if (tag[i] < tag[j]) {
+        delx = x[i][0] - x[j][0];
+        dely = x[i][1] - x[j][1];
+        delz = x[i][2] - x[j][2];
+      } else {
+        delx = x[j][0] - x[i][0];
+        dely = x[j][1] - x[i][1];
+        delz = x[j][2] - x[i][2];
+      }
+      const double r = sqrt(delx * delx + dely * dely + delz * delz);
+      const double dmean = radius[i] + radius[j];
+      if (r - dmean > gapfrac * dmean) continue;
+
+      int bt = btype;
+      if (!typemap.empty()) {
+        const auto it = typemap.find({MIN(type[i], type[j]), MAX(type[i], type[j])});
+        if (it != typemap.end()) bt = it->second;
+      }
+
+      if (!newton_bond || tag[i] < tag[j]) {
+        if (num_bond[i] == atom->bond_per_atom)
+          error->one(FLERR,
+                     "create_bonds/gap: atom {} exceeded the bonds-per-atom limit of {}; raise "
+                     "extra/bond/per/atom",
+                     tag[i], atom->bond_per_atom);
+        bond_type[i][num_bond[i]] = bt;
+        bond_atom[i][num_bond[i]] = tag[j];
+        num_bond[i]++;
+      }
+    }
+  }
+  neighbor->init();
+
+  bigint nbonds = 0;
+  for (int i = 0; i < nlocal; i++) nbonds += num_bond[i];
+  MPI_Allreduce(&nbonds, &atom->nbonds, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (!newton_bond) atom->nbonds /= 2;
+  const bigint nadd = atom->nbonds - nbonds_previous;
+
+  // mean coordination number of the atoms in the two groups
+  bigint ncount = 0, nbond_of_group = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & (group1bit | group2bit))) continue;
+    ncount++;
+    nbond_of_group += num_bond[i];
+  }
+  bigint all[2], mine[2] = {ncount, nbond_of_group};
+  MPI_Allreduce(mine, all, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  // with newton_bond on, each bond is stored once: count its two ends
+  const double coord = all[0] ? (newton_bond ? 2.0 : 1.0) * (double) all[1] / (double) all[0] : 0.0;
+
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "create_bonds/gap: added {} bonds (gap <= {} x mean diameter), new total = {}, "
+                   "mean coordination number = {:.4f}\n",
+                   nadd, gapfrac, atom->nbonds, coord);
+
+  if (specialflag) {
+    Special special(lmp);
+    special.build();
+  }
+}

@@ -1,0 +1,445 @@
+/* ----------------------------------------------------------------------
+   runwaydem - bonded discrete elements for runway penetration, on LAMMPS
+   pair_style mohr/contact (doc/pair_mohr_contact.md)
+
+   For pairs that are not bonded (special_lj weight 0 marks a bond):
+     normal     Fn = Kn Xn, Xn = r - (R_i + R_j) < 0 (compression only)
+     shear      Fs = Ks Xs, Xs accumulated in the contact plane
+     Coulomb    |Fs| <= -mu_p Fn                                      (6)
+     macro      Kn, Ks, mu_p from Eqs. (7), (8), (11) with d = R_i + R_j
+------------------------------------------------------------------------- */
+
+#include "pair_mohr_contact.h"
+
+#include "material.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+PairMohrContact::PairMohrContact(LAMMPS *lmp) :
+    PairGranHookeHistory(lmp), pmode(nullptr), pkn(nullptr), pks(nullptr), pmup(nullptr),
+    pE(nullptr), pnu(nullptr), pmu(nullptr), pbn(nullptr), pbt(nullptr)
+{
+  // the base class' global law is unused; keep its members defined
+  kn = kt = gamman = gammat = xmu = 0.0;
+  dampflag = 0;
+  limit_damping = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairMohrContact::~PairMohrContact()
+{
+  destroy_coeffs();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMohrContact::allocate_coeffs()
+{
+  const int np1 = atom->ntypes + 1;
+  memory->create(pmode, np1, np1, "pair:pmode");
+  memory->create(pkn, np1, np1, "pair:pkn");
+  memory->create(pks, np1, np1, "pair:pks");
+  memory->create(pmup, np1, np1, "pair:pmup");
+  memory->create(pE, np1, np1, "pair:pE");
+  memory->create(pnu, np1, np1, "pair:pnu");
+  memory->create(pmu, np1, np1, "pair:pmu");
+  memory->create(pbn, np1, np1, "pair:pbn");
+  memory->create(pbt, np1, np1, "pair:pbt");
+  for (int i = 0; i < np1; i++)
+    for (int j = 0; j < np1; j++) {
+      pmode[i][j] = MICRO;
+      pkn[i][j] = pks[i][j] = pmup[i][j] = 0.0;
+      pE[i][j] = pnu[i][j] = pmu[i][j] = 0.0;
+      pbn[i][j] = pbt[i][j] = 0.0;
+    }
+}
+
+void PairMohrContact::destroy_coeffs()
+{
+  memory->destroy(pmode);
+  memory->destroy(pkn);
+  memory->destroy(pks);
+  memory->destroy(pmup);
+  memory->destroy(pE);
+  memory->destroy(pnu);
+  memory->destroy(pmu);
+  memory->destroy(pbn);
+  memory->destroy(pbt);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMohrContact::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  const int shearupdate = update->setupflag ? 0 : 1;
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  int *type = atom->type;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  double *special_lj = force->special_lj;
+
+  const int inum = list->inum;
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firstshear = fix_history->firstvalue;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xtmp = x[i][0], ytmp = x[i][1], ztmp = x[i][2];
+    const double radi = radius[i];
+    int *touch = firsttouch[i];
+    double *allshear = firstshear[i];
+    int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      int j = jlist[jj];
+      const double factor_lj = special_lj[sbmask(j)];
+      j &= NEIGHMASK;
+      // bonded pair: the bond style acts
+      if (factor_lj == 0.0) continue;
+
+      const double delx = xtmp - x[j][0];
+      const double dely = ytmp - x[j][1];
+      const double delz = ztmp - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radj = radius[j];
+      const double radsum = radi + radj;
+      double *shear = &allshear[3 * jj];
+
+      if (rsq >= radsum * radsum) {
+        touch[jj] = 0;
+        shear[0] = shear[1] = shear[2] = 0.0;
+        continue;
+      }
+
+      const int jtype = type[j];
+      double kn_c = pkn[itype][jtype], ks_c = pks[itype][jtype];
+      if (pmode[itype][jtype] == MACRO) {
+        // Eqs. (7), (8) at the contact's mean diameter d = R_i + R_j
+        kn_c *= radsum;
+        ks_c *= radsum;
+      }
+      const double mup_c = pmup[itype][jtype];
+
+      const double r = sqrt(rsq);
+      const double rinv = 1.0 / r;
+      const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
+      const double overlap = radsum - r;    // = -Xn > 0
+      const double fn_mag = kn_c * overlap;   // = -Fn, compressive magnitude
+
+      // relative velocity at the contact point
+      const double vrx = v[i][0] - v[j][0];
+      const double vry = v[i][1] - v[j][1];
+      const double vrz = v[i][2] - v[j][2];
+      const double vn = vrx * nx + vry * ny + vrz * nz;
+      double vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
+      const double a1 = radi - 0.5 * overlap, a2 = radj - 0.5 * overlap;
+      const double wx = a1 * omega[i][0] + a2 * omega[j][0];
+      const double wy = a1 * omega[i][1] + a2 * omega[j][1];
+      const double wz = a1 * omega[i][2] + a2 * omega[j][2];
+      vtx -= wy * nz - wz * ny;
+      vty -= wz * nx - wx * nz;
+      vtz -= wx * ny - wy * nx;
+
+      touch[jj] = 1;
+      if (shearupdate) {
+        // rotate the stored displacement into the contact plane, keep its size
+        const double smag2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
+        if (smag2 > 0.0) {
+          const double sdn = shear[0] * nx + shear[1] * ny + shear[2] * nz;
+          shear[0] -= sdn * nx;
+          shear[1] -= sdn * ny;
+          shear[2] -= sdn * nz;
+          const double snew2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
+          if (snew2 > 0.0) {
+            const double scale = sqrt(smag2 / snew2);
+            shear[0] *= scale;
+            shear[1] *= scale;
+            shear[2] *= scale;
+          }
+        }
+        shear[0] += vtx * update->dt;
+        shear[1] += vty * update->dt;
+        shear[2] += vtz * update->dt;
+      }
+
+      // Coulomb limit, Eq. (6): |Ks Xs| <= mu_p |Fn|; on sliding the spring
+      // is reset to the limit (the slip is irreversible)
+      double smag = sqrt(shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2]);
+      const double fslim = mup_c * fn_mag;
+      if (ks_c * smag > fslim) {
+        const double scale = (smag > 0.0) ? fslim / (ks_c * smag) : 0.0;
+        if (shearupdate) {
+          shear[0] *= scale;
+          shear[1] *= scale;
+          shear[2] *= scale;
+        }
+        smag *= scale;
+      }
+      double ftx = -ks_c * shear[0], fty = -ks_c * shear[1], ftz = -ks_c * shear[2];
+      double fnorm = fn_mag;
+
+      // optional viscous damping gamma = 2 beta sqrt(K m_eff)
+      const double bn = pbn[itype][jtype], bt = pbt[itype][jtype];
+      if (bn > 0.0 || bt > 0.0) {
+        double mi = rmass[i], mj = rmass[j];
+        double meff = mi * mj / (mi + mj);
+        if (mask[i] & freeze_group_bit) meff = mj;
+        if (mask[j] & freeze_group_bit) meff = mi;
+        fnorm -= 2.0 * bn * sqrt(kn_c * meff) * vn;
+        if (fnorm < 0.0) fnorm = 0.0;    // a contact never pulls
+        const double gt = 2.0 * bt * sqrt(ks_c * meff);
+        ftx -= gt * vtx;
+        fty -= gt * vty;
+        ftz -= gt * vtz;
+      }
+
+      const double fx = fnorm * nx + ftx;
+      const double fy = fnorm * ny + fty;
+      const double fz = fnorm * nz + ftz;
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+
+      const double tx = ny * ftz - nz * fty;
+      const double ty = nz * ftx - nx * ftz;
+      const double tz = nx * fty - ny * ftx;
+      torque[i][0] -= a1 * tx;
+      torque[i][1] -= a1 * ty;
+      torque[i][2] -= a1 * tz;
+
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+        torque[j][0] -= a2 * tx;
+        torque[j][1] -= a2 * ty;
+        torque[j][2] -= a2 * tz;
+      }
+
+      if (evflag) {
+        const double evdwl = 0.5 * kn_c * overlap * overlap + 0.5 * ks_c * smag * smag;
+        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+      }
+    }
+  }
+
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMohrContact::settings(int narg, char **arg)
+{
+  if (narg > 0)
+    error->all(FLERR, "Illegal pair_style mohr/contact command: unexpected argument '{}'", arg[0]);
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J micro Kn Ks mu_p [damp beta_n beta_t]
+   pair_coeff I J macro E nu mu    [damp beta_n beta_t]
+------------------------------------------------------------------------- */
+
+void PairMohrContact::coeff(int narg, char **arg)
+{
+  if (narg < 3)
+    error->all(FLERR, "Incorrect args for pair_coeff mohr/contact: expected I J micro|macro and 3 values");
+  if (!allocated) allocate();
+  if (!pmode) allocate_coeffs();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  const std::string kind = arg[2];
+  int m;
+  if (kind == "micro")
+    m = MICRO;
+  else if (kind == "macro")
+    m = MACRO;
+  else
+    error->all(FLERR, "Illegal pair_coeff mohr/contact: unknown parameter form '{}' (use micro or macro)", kind);
+  if (narg < 6)
+    error->all(FLERR, "Illegal pair_coeff mohr/contact {}: expected 3 values, got {}", kind, narg - 3);
+
+  double val[3];
+  for (int k = 0; k < 3; k++) val[k] = utils::numeric(FLERR, arg[3 + k], false, lmp);
+
+  double bn = 0.0, bt = 0.0;
+  int iarg = 6;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "damp") == 0) {
+      if (iarg + 3 > narg)
+        error->all(FLERR, "Illegal pair_coeff mohr/contact: damp needs two values (beta_n beta_t)");
+      bn = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      bt = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (bn < 0.0) error->all(FLERR, "Illegal pair_coeff mohr/contact: damping ratio beta_n = {} < 0", bn);
+      if (bt < 0.0) error->all(FLERR, "Illegal pair_coeff mohr/contact: damping ratio beta_t = {} < 0", bt);
+      iarg += 3;
+    } else
+      error->all(FLERR, "Illegal pair_coeff mohr/contact: unknown keyword '{}'", arg[iarg]);
+  }
+
+  double k1, k2, k3;
+  if (m == MICRO) {
+    if (val[0] <= 0.0) error->all(FLERR, "Illegal pair_coeff mohr/contact micro: Kn = {} must be > 0", val[0]);
+    if (val[1] < 0.0) error->all(FLERR, "Illegal pair_coeff mohr/contact micro: Ks = {} must be >= 0", val[1]);
+    if (val[2] < 0.0) error->all(FLERR, "Illegal pair_coeff mohr/contact micro: mu_p = {} must be >= 0", val[2]);
+    k1 = val[0];
+    k2 = val[1];
+    k3 = val[2];
+  } else {
+    runwaydem::MacroProperties p;
+    p.E = val[0];
+    p.nu = val[1];
+    p.mu = val[2];
+    const std::string msg = runwaydem::check_macro(p, runwaydem::MacroUse::Contact);
+    if (!msg.empty()) error->all(FLERR, "Illegal pair_coeff mohr/contact macro: {}", msg);
+    const auto s = runwaydem::micro_scaling(p, runwaydem::MacroUse::Contact);
+    k1 = s.kn1;
+    k2 = s.ks1;
+    k3 = s.mu_p;
+  }
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      for (auto ij : {std::make_pair(i, j), std::make_pair(j, i)}) {
+        const int a = ij.first, b = ij.second;
+        pmode[a][b] = m;
+        pkn[a][b] = k1;
+        pks[a][b] = k2;
+        pmup[a][b] = k3;
+        pE[a][b] = (m == MACRO) ? val[0] : 0.0;
+        pnu[a][b] = (m == MACRO) ? val[1] : 0.0;
+        pmu[a][b] = (m == MACRO) ? val[2] : 0.0;
+        pbn[a][b] = bn;
+        pbt[a][b] = bt;
+      }
+      setflag[i][j] = 1;
+      count++;
+    }
+  }
+  if (count == 0) error->all(FLERR, "Incorrect type range for pair_coeff mohr/contact: {} {}", arg[0], arg[1]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMohrContact::init_style()
+{
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR,
+               "Pair mohr/contact requires atom attributes radius, rmass, omega and torque "
+               "(atom style sphere or bpm/sphere)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair mohr/contact requires ghost atoms store velocity: use comm_modify vel yes");
+  PairGranHookeHistory::init_style();
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairMohrContact::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0)
+    error->all(FLERR, "Pair mohr/contact: pair_coeff for atom types {} {} is not set", i, j);
+  return PairGranHookeHistory::init_one(i, j);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMohrContact::write_restart_settings(FILE *) {}
+
+void PairMohrContact::read_restart_settings(FILE *) {}
+
+void PairMohrContact::write_restart(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (!setflag[i][j]) continue;
+      fwrite(&pmode[i][j], sizeof(int), 1, fp);
+      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt}) fwrite(&a[i][j], sizeof(double), 1, fp);
+    }
+}
+
+void PairMohrContact::read_restart(FILE *fp)
+{
+  allocate();
+  allocate_coeffs();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (!setflag[i][j]) continue;
+      if (me == 0) utils::sfread(FLERR, &pmode[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&pmode[i][j], 1, MPI_INT, 0, world);
+      pmode[j][i] = pmode[i][j];
+      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt}) {
+        if (me == 0) utils::sfread(FLERR, &a[i][j], sizeof(double), 1, fp, nullptr, error);
+        MPI_Bcast(&a[i][j], 1, MPI_DOUBLE, 0, world);
+        a[j][i] = a[i][j];
+      }
+    }
+}
+
+/* ----------------------------------------------------------------------
+   normal spring force and energy of one pair (history not included)
+------------------------------------------------------------------------- */
+
+double PairMohrContact::single(int i, int j, int itype, int jtype, double rsq, double,
+                               double factor_lj, double &fforce)
+{
+  fforce = 0.0;
+  if (factor_lj == 0.0) return 0.0;
+  const double radsum = atom->radius[i] + atom->radius[j];
+  if (rsq >= radsum * radsum) return 0.0;
+  double kn_c = pkn[itype][jtype];
+  if (pmode[itype][jtype] == MACRO) kn_c *= radsum;
+  const double r = sqrt(rsq);
+  const double overlap = radsum - r;
+  fforce = kn_c * overlap / r;
+  return 0.5 * kn_c * overlap * overlap;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairMohrContact::extract(const char *str, int &dim)
+{
+  dim = 2;
+  if (strcmp(str, "kn") == 0) return (void *) pkn;
+  if (strcmp(str, "ks") == 0) return (void *) pks;
+  if (strcmp(str, "mu_p") == 0) return (void *) pmup;
+  dim = 0;
+  return nullptr;
+}

@@ -1,0 +1,54 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   runwaydem - bonded discrete elements for runway penetration, on LAMMPS
+   pair_style mohr/contact: compression-only spring contact with Coulomb
+   friction for unbonded or broken pairs (doc/pair_mohr_contact.md)
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(mohr/contact,PairMohrContact);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_MOHR_CONTACT_H
+#define LMP_PAIR_MOHR_CONTACT_H
+
+#include "pair_gran_hooke_history.h"
+
+namespace LAMMPS_NS {
+
+// Reuses the neighbor-list request, contact-history fix (NEIGH_HISTORY),
+// cutoff from the particle radii and freeze handling of gran/hooke/history;
+// replaces its contact law and coefficients.
+class PairMohrContact : public PairGranHookeHistory {
+ public:
+  enum Mode { MICRO = 0, MACRO = 1 };
+
+  PairMohrContact(class LAMMPS *);
+  ~PairMohrContact() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  void *extract(const char *, int &) override;
+
+ protected:
+  int **pmode;                    // MICRO or MACRO per type pair
+  double **pkn, **pks, **pmup;    // micro values or per-unit-d scaling (MACRO)
+  double **pE, **pnu, **pmu;      // macro inputs (for restart)
+  double **pbn, **pbt;            // damping ratios
+
+  void allocate_coeffs();
+  void destroy_coeffs();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,210 @@
+// bond_style bpm/mohr and pair_style mohr/contact on two particles, against
+// forces and breaking steps computed by hand.
+#include "lammps_fixture.h"
+
+#include "domain.h"
+
+#include <cmath>
+#include <string>
+
+namespace {
+// concrete-like micro parameters for d = 10 mm (the hand values of Eqs. 7-11)
+constexpr double KN = 1.515e8, KS = 3.294e7, XB = 6.17e-7, FS0 = 112.3, MUP = 0.12;
+constexpr double D = 0.01;
+
+std::string fmtd(double v)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+}    // namespace
+
+class BondMohrTest : public LAMMPSTest {
+ protected:
+  // two spheres of diameter D touching along x, bonded, held by fix move
+  void two_particles(const std::string &bond_coeff = "", double dt = 1e-6)
+  {
+    commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off",
+              "comm_modify vel yes", "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1",
+              "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4",
+              "create_atoms 1 single 0 0 0", "create_atoms 1 single " + fmtd(D) + " 0 0",
+              "set type 1 diameter " + fmtd(D), "set type 1 density 2380",
+              "special_bonds lj 0 1 1 coul 1 1 1", "pair_style mohr/contact",
+              "pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP),
+              "bond_style bpm/mohr",
+              bond_coeff.empty() ? "bond_coeff 1 micro " + fmtd(KN) + " " + fmtd(KS) + " " +
+                      fmtd(XB) + " " + fmtd(FS0) + " " + fmtd(MUP)
+                                 : bond_coeff,
+              "create_bonds/gap all all 1 0.01", "compute nb all bpm/mohr/broken",
+              "compute eb all bond", "timestep " + fmtd(dt), "thermo_style custom step c_nb[1]"});
+  }
+  double fx(int tag) { return lmp->atom->f[local(tag)][0]; }
+  double fy(int tag) { return lmp->atom->f[local(tag)][1]; }
+  double broken(int k) { return compute_vector("nb", k); }
+};
+
+TEST_F(BondMohrTest, BondsCreatedByGap)
+{
+  two_particles();
+  EXPECT_EQ(lmp->atom->nbonds, 1);
+}
+
+TEST_F(BondMohrTest, TensileForceAtGivenStretch)
+{
+  two_particles();
+  command("run 0");    // stores the reference length r0 = D
+  const double xn = 3e-7;
+  command("displace_atoms all move 0 0 0 units box");
+  command("group two id 2");
+  command("displace_atoms two move " + fmtd(xn) + " 0 0 units box");
+  command("run 0");
+  // Fn = Kn Xn pulls atom 1 towards atom 2 (+x) and atom 2 back (-x)
+  EXPECT_NEAR(fx(1), KN * xn, 1e-9 * KN * xn);
+  EXPECT_NEAR(fx(2), -KN * xn, 1e-9 * KN * xn);
+  EXPECT_NEAR(fy(1), 0.0, 1e-12);
+  // stored energy 0.5 Kn Xn^2
+  EXPECT_NEAR(compute_vector("eb", 0), 0.0, 1.0);    // compute bond has no per-style vector here
+  EXPECT_NEAR(lmp->force->bond->energy, 0.5 * KN * xn * xn, 1e-9 * KN * xn * xn);
+  // compression by the same spring
+  command("displace_atoms two move " + fmtd(-2 * xn) + " 0 0 units box");
+  command("run 0");
+  EXPECT_NEAR(fx(1), -KN * xn, 1e-9 * KN * xn);
+  EXPECT_EQ(broken(0), 0.0);
+}
+
+TEST_F(BondMohrTest, BreaksOnFirstStepBeyondXb)
+{
+  // atom 2 moves away at v; Xn(step k) = v dt k; Xb = 6.17e-7 lies between k = 6 and 7
+  two_particles("", 1e-6);
+  commands({"group one id 1", "group two id 2", "fix hold one move linear 0 0 0",
+            "fix pull two move linear 0.1 0 0"});
+  command("run 6");
+  EXPECT_EQ(broken(0), 0.0) << "broke before Xn exceeded Xb";
+  EXPECT_NEAR(fx(1), KN * 6e-7, 1e-6 * KN * 6e-7);
+  command("run 1");
+  EXPECT_EQ(broken(0), 1.0) << "did not break on the first step with Xn > Xb";
+  EXPECT_EQ(broken(1), 1.0);    // tension
+  EXPECT_EQ(broken(2), 0.0);
+  // after breaking, tension gives zero force (pair is compression-only)
+  EXPECT_EQ(fx(1), 0.0);
+  command("run 5");
+  EXPECT_EQ(fx(1), 0.0);
+}
+
+TEST_F(BondMohrTest, ShearBreaksAtMohrCoulombStrength)
+{
+  // compress by c (Fn = -Kn c), then slide atom 2 along y at v:
+  // |Fs| = Ks v dt k; break at the first k with Ks v dt k > Fs0 - mu_p Fn
+  const double c = 2e-7, v = 0.2, dt = 1e-6;
+  two_particles("", dt);
+  command("run 0");
+  commands({"group one id 1", "group two id 2", "displace_atoms two move " + fmtd(-c) + " 0 0 units box",
+            "fix hold one move linear 0 0 0", "fix slide two move linear 0 " + fmtd(v) + " 0"});
+  const double fn = -KN * c;
+  const double fsmax = FS0 - MUP * fn;    // Eq. (5)
+  const int kbreak = static_cast<int>(std::floor(fsmax / (KS * v * dt))) + 1;
+  ASSERT_GT(kbreak, 5);
+  // keep the hand value clear of a step boundary
+  const double frac = fsmax / (KS * v * dt) - (kbreak - 1);
+  ASSERT_GT(frac, 0.01);
+  ASSERT_LT(frac, 0.99);
+  command("run " + std::to_string(kbreak - 1));
+  EXPECT_EQ(broken(0), 0.0) << "broke before |Fs| exceeded Fs0 - mu_p Fn";
+  // shear spring force on atom 1: relative displacement of 1 w.r.t. 2 is -y
+  EXPECT_NEAR(fy(1), KS * v * dt * (kbreak - 1), 1e-6 * fsmax);
+  command("run 1");
+  EXPECT_EQ(broken(0), 1.0);
+  EXPECT_EQ(broken(2), 1.0) << "failure mode should be shear";
+}
+
+TEST_F(BondMohrTest, SlidingFrictionAfterBreak)
+{
+  // break in tension, push the pair back into compression by c, then slide:
+  // the tangential force saturates at mu_p |Fn| = mu_p Kn c  (Eq. 6)
+  const double dt = 1e-6;
+  two_particles("", dt);
+  commands({"group one id 1", "group two id 2", "fix hold one move linear 0 0 0",
+            "fix pull two move linear 1.0 0 0"});
+  command("run 1");    // Xn = 1e-6 > Xb
+  ASSERT_EQ(broken(0), 1.0);
+  command("unfix pull");
+  const double c = 1e-6;
+  command("displace_atoms two move " + fmtd(-1e-6 - c) + " 0 0 units box");
+  command("fix slide two move linear 0 0.5 0");
+  command("run 200");    // slide 1e-4 m: far beyond the elastic limit mu_p Kn c / Ks
+  const double r = std::sqrt((D - c) * (D - c) + 1e-4 * 1e-4);
+  const double overlap = D - r;
+  const double fn = KN * overlap;
+  // normal force along the line of centres, tangential capped at mu_p Fn
+  const double nfy = 1e-4 / r;
+  const double fy_normal = -fn * nfy;          // repulsion on atom 1 points away from atom 2
+  const double ft = lmp->atom->f[local(1)][1] - fy_normal;
+  EXPECT_NEAR(std::fabs(ft), MUP * fn, 1e-3 * MUP * fn);
+}
+
+TEST_F(BondMohrTest, MacroScalesWithBondDiameter)
+{
+  // macro mode: Kn = sqrt2 E d / (4 (1 - 2 nu)) with d = R1 + R2 of the bond
+  two_particles("bond_coeff 1 macro 30e9 0.15 3e6 23e6 0.5");
+  command("run 0");
+  command("group two id 2");
+  const double xn = 1e-7;
+  command("displace_atoms two move " + fmtd(xn) + " 0 0 units box");
+  command("run 0");
+  const double kn = std::sqrt(2.0) * 30e9 * D / (4 * 0.7);
+  EXPECT_NEAR(fx(1), kn * xn, 1e-9 * kn * xn);
+}
+
+TEST_F(BondMohrTest, BadInput)
+{
+  commands({"units si", "atom_style bpm/sphere", "newton on off", "comm_modify vel yes",
+            "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1",
+            "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4",
+            "special_bonds lj 0 1 1 coul 1 1 1"});
+  command("bond_style bpm/mohr");
+  TEST_FAILURE("unknown parameter form 'mikro'", command("bond_coeff 1 mikro 1 1 1 1 0.1"));
+  TEST_FAILURE("expected 5 values, got 4", command("bond_coeff 1 micro 1 1 1 1"));
+  TEST_FAILURE("Kn = -1 must be > 0", command("bond_coeff 1 micro -1 1 1 1 0.1"));
+  TEST_FAILURE("Xb = 0 must be > 0", command("bond_coeff 1 micro 1 1 0 1 0.1"));
+  TEST_FAILURE("mu_p = -0.1 must be >= 0", command("bond_coeff 1 micro 1 1 1 1 -0.1"));
+  TEST_FAILURE("nu = 0.283.*0.2", command("bond_coeff 1 macro 30e9 0.283 3e6 23e6 0.5"));
+  TEST_FAILURE("mu = 0.75.*Fs0 <= 0", command("bond_coeff 1 macro 30e9 0.15 3e6 23e6 0.75"));
+  TEST_FAILURE("E = 0 must be > 0", command("bond_coeff 1 macro 0 0.15 3e6 23e6 0.5"));
+  TEST_FAILURE("beta_n = -1 < 0", command("bond_coeff 1 micro 1 1 1 1 0.1 damp -1 0"));
+  TEST_FAILURE("unknown keyword 'dump'", command("bond_coeff 1 micro 1 1 1 1 0.1 dump 1 0"));
+  TEST_FAILURE("Expected floating point", command("bond_coeff 1 micro abc 1 1 1 0.1"));
+  TEST_FAILURE("unknown keyword 'smooth'", command("bond_style bpm/mohr smooth no"));
+
+  command("pair_style mohr/contact");
+  TEST_FAILURE("unexpected argument 'x'", command("pair_style mohr/contact x"));
+  TEST_FAILURE("unknown parameter form 'none'", command("pair_coeff * * none 1 1 1"));
+  TEST_FAILURE("expected 3 values, got 2", command("pair_coeff * * micro 1 1"));
+  TEST_FAILURE("Ks = -2 must be >= 0", command("pair_coeff * * micro 1 -2 0.1"));
+  TEST_FAILURE("nu = 0.3", command("pair_coeff * * macro 30e9 0.3 0.5"));
+
+  TEST_FAILURE("cannot find group ID 'nogroup'", command("create_bonds/gap all nogroup 1 0.01"));
+  TEST_FAILURE("bond type 2 is out of range", command("create_bonds/gap all all 2 0.01"));
+  TEST_FAILURE("gap fraction -0.5 must be in", command("create_bonds/gap all all 1 -0.5"));
+  TEST_FAILURE("unknown keyword 'foo'", command("create_bonds/gap all all 1 0.01 foo"));
+  TEST_FAILURE("map atom type 3 is out of range", command("create_bonds/gap all all 1 0.01 map 1 3 1"));
+  TEST_FAILURE("expected group1 group2 btype gap", command("create_bonds/gap all all 1"));
+}
+
+TEST_F(BondMohrTest, InitChecks)
+{
+  commands({"units si", "atom_style bpm/sphere", "newton on off",
+            "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1",
+            "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4",
+            "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.01 0 0",
+            "special_bonds lj 0 1 1 coul 1 1 1", "pair_style mohr/contact",
+            "pair_coeff * * micro 1e8 1e7 0.1", "bond_style bpm/mohr",
+            "bond_coeff 1 micro 1e8 1e7 1e-6 100 0.1", "create_bonds/gap all all 1 0.01"});
+  TEST_FAILURE("comm_modify vel yes", command("run 0"));
+  command("comm_modify vel yes");
+  command("special_bonds lj 1 1 1 coul 1 1 1");
+  TEST_FAILURE("special LJ weights = 0,1,1", command("run 0"));
+  command("special_bonds lj 0 1 1 coul 1 1 1");
+  command("newton on on");
+  TEST_FAILURE("Newton bond off", command("run 0"));
+}
