@@ -100,16 +100,21 @@ void CreateBondsGap::command(int narg, char **arg)
   MPI_Allreduce(&maxrad, &maxall, 1, MPI_DOUBLE, MPI_MAX, world);
   const double rcut = (1.0 + gapfrac) * 2.0 * maxall;
 
+  if ((domain->xperiodic && rcut > domain->xprd) || (domain->yperiodic && rcut > domain->yprd) ||
+      (domain->dimension == 3 && domain->zperiodic && rcut > domain->zprd))
+    error->all(FLERR,
+               "create_bonds/gap: bonding distance {} (largest diameter x (1 + gap)) exceeds a "
+               "periodic box length",
+               rcut);
+
   const bigint nbonds_previous = atom->nbonds;
 
+  // the ghost shell must reach the bonding distance: widen it for this command only
+  const double cutghost_saved = comm->cutghostuser;
+  comm->cutghostuser = MAX(cutghost_saved, rcut + neighbor->skin);
   auto req = neighbor->add_request(this, "create_bonds/gap", NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
   req->set_cutoff(rcut + neighbor->skin);
   lmp->init();
-  if (rcut + neighbor->skin > comm->get_comm_cutoff())
-    error->all(FLERR,
-               "create_bonds/gap: bonding distance {} + skin exceeds the ghost cutoff {}; use "
-               "comm_modify cutoff {}",
-               rcut, comm->get_comm_cutoff(), rcut + 2.0 * neighbor->skin);
 
   if (domain->triclinic) domain->x2lamda(atom->nlocal);
   domain->pbc();
@@ -181,6 +186,7 @@ void CreateBondsGap::command(int narg, char **arg)
       }
     }
   }
+  comm->cutghostuser = cutghost_saved;
   neighbor->init();
 
   bigint nbonds = 0;

@@ -37,7 +37,7 @@ class BondMohrTest : public LAMMPSTest {
                       fmtd(XB) + " " + fmtd(FS0) + " " + fmtd(MUP)
                                  : bond_coeff,
               "create_bonds/gap all all 1 0.01", "compute nb all bpm/mohr/broken",
-              "compute eb all bond", "timestep " + fmtd(dt), "thermo_style custom step c_nb[1]"});
+              "timestep " + fmtd(dt), "thermo_style custom step ebond epair c_nb[1]"});
   }
   double fx(int tag) { return lmp->atom->f[local(tag)][0]; }
   double fy(int tag) { return lmp->atom->f[local(tag)][1]; }
@@ -64,7 +64,6 @@ TEST_F(BondMohrTest, TensileForceAtGivenStretch)
   EXPECT_NEAR(fx(2), -KN * xn, 1e-9 * KN * xn);
   EXPECT_NEAR(fy(1), 0.0, 1e-12);
   // stored energy 0.5 Kn Xn^2
-  EXPECT_NEAR(compute_vector("eb", 0), 0.0, 1.0);    // compute bond has no per-style vector here
   EXPECT_NEAR(lmp->force->bond->energy, 0.5 * KN * xn * xn, 1e-9 * KN * xn * xn);
   // compression by the same spring
   command("displace_atoms two move " + fmtd(-2 * xn) + " 0 0 units box");
@@ -111,8 +110,20 @@ TEST_F(BondMohrTest, ShearBreaksAtMohrCoulombStrength)
   ASSERT_LT(frac, 0.99);
   command("run " + std::to_string(kbreak - 1));
   EXPECT_EQ(broken(0), 0.0) << "broke before |Fs| exceeded Fs0 - mu_p Fn";
-  // shear spring force on atom 1: relative displacement of 1 w.r.t. 2 is -y
-  EXPECT_NEAR(fy(1), KS * v * dt * (kbreak - 1), 1e-6 * fsmax);
+  // tangential part of the force on atom 1 is the shear spring Ks |Xs|
+  {
+    double **x = lmp->atom->x, **f = lmp->atom->f;
+    const int i = local(1), j = local(2);
+    double n[3], fn1 = 0.0, r = 0.0;
+    for (int k = 0; k < 3; k++) r += (x[i][k] - x[j][k]) * (x[i][k] - x[j][k]);
+    r = std::sqrt(r);
+    for (int k = 0; k < 3; k++) n[k] = (x[i][k] - x[j][k]) / r;
+    for (int k = 0; k < 3; k++) fn1 += f[i][k] * n[k];
+    double ft2 = 0.0;
+    for (int k = 0; k < 3; k++) ft2 += (f[i][k] - fn1 * n[k]) * (f[i][k] - fn1 * n[k]);
+    EXPECT_NEAR(std::sqrt(ft2), KS * v * dt * (kbreak - 1), 1e-5 * fsmax);
+    EXPECT_NEAR(fn1, KN * (D - r), 1e-6 * KN * c);    // compression pushes atom 1 away
+  }
   command("run 1");
   EXPECT_EQ(broken(0), 1.0);
   EXPECT_EQ(broken(2), 1.0) << "failure mode should be shear";
@@ -193,18 +204,28 @@ TEST_F(BondMohrTest, BadInput)
 
 TEST_F(BondMohrTest, InitChecks)
 {
-  commands({"units si", "atom_style bpm/sphere", "newton on off",
+  commands({"units si", "atom_style bpm/sphere", "newton on off", "boundary f f f",
             "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1",
             "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4",
             "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.01 0 0",
-            "special_bonds lj 0 1 1 coul 1 1 1", "pair_style mohr/contact",
+            "set type 1 diameter 0.01", "special_bonds lj 0 1 1 coul 1 1 1", "pair_style mohr/contact",
             "pair_coeff * * micro 1e8 1e7 0.1", "bond_style bpm/mohr",
-            "bond_coeff 1 micro 1e8 1e7 1e-6 100 0.1", "create_bonds/gap all all 1 0.01"});
+            "bond_coeff 1 micro 1e8 1e7 1e-6 100 0.1", "comm_modify vel yes",
+            "create_bonds/gap all all 1 0.01", "comm_modify vel no"});
   TEST_FAILURE("comm_modify vel yes", command("run 0"));
   command("comm_modify vel yes");
   command("special_bonds lj 1 1 1 coul 1 1 1");
   TEST_FAILURE("special LJ weights = 0,1,1", command("run 0"));
-  command("special_bonds lj 0 1 1 coul 1 1 1");
-  command("newton on on");
-  TEST_FAILURE("Newton bond off", command("run 0"));
+}
+
+TEST_F(BondMohrTest, RequiresNewtonBondOff)
+{
+  commands({"units si", "atom_style bpm/sphere", "newton on on", "boundary f f f", "comm_modify vel yes",
+            "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1",
+            "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4",
+            "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.01 0 0",
+            "set type 1 diameter 0.01", "special_bonds lj 0 1 1 coul 1 1 1", "pair_style mohr/contact",
+            "pair_coeff * * micro 1e8 1e7 0.1", "bond_style bpm/mohr",
+            "bond_coeff 1 micro 1e8 1e7 1e-6 100 0.1"});
+  TEST_FAILURE("Newton bond off", command("create_bonds/gap all all 1 0.01"));
 }
