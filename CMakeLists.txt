@@ -72,9 +72,14 @@ set_target_properties(lmp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR
   BUILD_RPATH "${LAMMPS_STOCK_DIR}/install/lib" INSTALL_RPATH "${LAMMPS_STOCK_DIR}/install/lib")
 add_dependencies(lmp runwaydemplugin)
 
-# convenience link to the stock LAMMPS executable (for plugin tests and comparisons)
-add_custom_target(lmp_stock ALL
-  COMMAND ${CMAKE_COMMAND} -E create_symlink ${LAMMPS_STOCK_LMP} ${CMAKE_BINARY_DIR}/lmp_stock)
+# wrapper for the stock LAMMPS executable (for plugin tests and comparisons)
+file(WRITE ${CMAKE_BINARY_DIR}/lmp_stock.tmp
+  "#!/bin/sh\n# stock LAMMPS ${LAMMPS_VERSION_STRING}, unmodified, from the runwaydem cache\n"
+  "LD_LIBRARY_PATH=\"${LAMMPS_STOCK_DIR}/install/lib\${LD_LIBRARY_PATH:+:\$LD_LIBRARY_PATH}\" exec \"${LAMMPS_STOCK_LMP}\" \"\$@\"\n")
+file(COPY ${CMAKE_BINARY_DIR}/lmp_stock.tmp DESTINATION ${CMAKE_BINARY_DIR}/stock
+  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+file(RENAME ${CMAKE_BINARY_DIR}/stock/lmp_stock.tmp ${CMAKE_BINARY_DIR}/lmp_stock)
+set(RUNWAYDEM_STOCK_LMP ${CMAKE_BINARY_DIR}/lmp_stock)
 
 # ---------------------------------------------------------------------------
 add_subdirectory(tools)
@@ -86,4 +91,4 @@ endif()
 
 include(GNUInstallDirs)
 install(TARGETS lmp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS runwaydemplugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/runwaydem)
+install(TARGETS runwaydemplugin LIBRARY DESTINATION lib/runwaydem)

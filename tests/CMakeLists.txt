@@ -23,3 +23,44 @@ runwaydem_style_test(test_bond_mohr test_bond_mohr.cpp)
 add_test(NAME bond_mohr COMMAND test_bond_mohr)
 
 set_tests_properties(material bond_mohr PROPERTIES ENVIRONMENT "${RUNWAYDEM_TEST_ENV}" TIMEOUT 300)
+
+# build-system errors: wrong sha256, missing source, unsupported version
+add_test(NAME build_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_build_errors.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(build_errors PROPERTIES TIMEOUT 300)
+
+# the project's lmp registers every style at start-up
+add_test(NAME lmp_lists_styles
+  COMMAND ${CMAKE_BINARY_DIR}/lmp -log none -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/list_styles.in)
+set_tests_properties(lmp_lists_styles PROPERTIES
+  PASS_REGULAR_EXPRESSION "bond style plugin bpm/mohr.*pair style plugin mohr/contact.*compute style plugin bpm/mohr/broken.*command style plugin create_bonds/gap"
+  FAIL_REGULAR_EXPRESSION "ERROR")
+
+# deck tests: the bonded-beam example with 1 and 2 ranks, and loaded as a plugin into stock LAMMPS
+set(_deck_env ${RUNWAYDEM_TEST_ENV})
+list(REMOVE_ITEM _deck_env "LAMMPS_PLUGIN_PATH=${CMAKE_BINARY_DIR}/plugins")
+foreach(np 1 2)
+  add_test(NAME deck_beam_np${np}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_deck.sh ${np} ${CMAKE_BINARY_DIR}/lmp
+            ${CMAKE_SOURCE_DIR}/examples/beam/in.beam ${CMAKE_CURRENT_SOURCE_DIR}/reference/beam.txt 0.05)
+  set_tests_properties(deck_beam_np${np} PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 300)
+endforeach()
+add_test(NAME deck_beam_stock_plugin
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_deck.sh 1 ${RUNWAYDEM_STOCK_LMP}
+          ${CMAKE_CURRENT_SOURCE_DIR}/decks/plugin_wrapper.in ${CMAKE_CURRENT_SOURCE_DIR}/reference/beam.txt 0.05
+          -var plugin ${CMAKE_BINARY_DIR}/plugins/runwaydemplugin.so
+          -var deck ${CMAKE_SOURCE_DIR}/examples/beam/in.beam)
+set_tests_properties(deck_beam_stock_plugin PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 300)
+
+# dem-params CLI
+add_test(NAME dem_params_values
+  COMMAND ${CMAKE_BINARY_DIR}/dem-params -E 30e9 --nu 0.15 --ft 3e6 --fc 23e6 --mu 0.5 -d 0.01 --format csv)
+set_tests_properties(dem_params_values PROPERTIES
+  PASS_REGULAR_EXPRESSION "0.01,15152288[12][.0-9]*,3293975[67][.0-9]*,6.1666666[0-9]*e-07,112.2757[0-9]*,0.12078825")
+add_test(NAME dem_params_bad_nu
+  COMMAND ${CMAKE_BINARY_DIR}/dem-params -E 30e9 --nu 0.283 --ft 3e6 --fc 23e6 --mu 0.5 -d 0.01)
+set_tests_properties(dem_params_bad_nu PROPERTIES WILL_FAIL TRUE)
+add_test(NAME dem_params_bad_nu_message
+  COMMAND sh -c "${CMAKE_BINARY_DIR}/dem-params -E 30e9 --nu 0.283 --ft 3e6 --fc 23e6 --mu 0.5 -d 0.01 2>&1; true")
+set_tests_properties(dem_params_bad_nu_message PROPERTIES PASS_REGULAR_EXPRESSION "nu = 0.283 .*nu >= 0.2 gives Ks <= 0")
+add_test(NAME dem_params_help COMMAND ${CMAKE_BINARY_DIR}/dem-params --help)
+set_tests_properties(dem_params_help PROPERTIES PASS_REGULAR_EXPRESSION "Eqs. \\(7\\)-\\(11\\)")
