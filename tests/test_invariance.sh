@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Rank and newton invariance of bpm/mohr + mohr/contact on a bonded packing of
+# about 3,000 spheres: initial forces equal to 1e-12 relative for 1, 2, 4 ranks
+# and newton pair on/off; after 200 steps with breakage, positions agree to
+# 1e-6 of the mean diameter and broken-bond counts within 1%.
+#   test_invariance.sh <lmp> <deck>
+set -euo pipefail
+lmp=$1 deck=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+run() {  # run <np> <newton_pair> <tag>
+  mpirun -np "$1" "$lmp" -in "$deck" -log "log_$3" -screen none -var newton_pair "$2" -var tag "$3" ||
+    { tail -20 "log_$3"; exit 1; }
+}
+run 1 on ref
+run 1 off np1off
+run 2 on np2
+run 4 on np4
+run 2 off np2off
+status=0
+broken_ref=$(grep '^RESULT' log_ref | tail -n 1 | sed 's/.*broken_total=\([0-9.]*\).*/\1/')
+echo "reference (1 rank, newton pair on): broken bonds after 200 steps = $broken_ref"
+[ "${broken_ref%.*}" -gt 0 ] || { echo "FAIL: no bond broke in the reference run"; status=1; }
+for t in np1off np2 np4 np2off; do
+  # forces at step 0 (skip the 9 header lines)
+  awk 'FNR==NR { if (FNR>9) for (k=2;k<=7;k++) ref[FNR,k]=$k; next }
+       FNR>9 { for (k=2;k<=7;k++) { a=ref[FNR,k]; b=$k; s=(a<0?-a:a)+(b<0?-b:b); d=(a-b<0?b-a:a-b);
+               if (d > 1e-12*s + 1e-300 && d > m) m=d/s } }
+       END { printf "'"$t"' forces: max rel diff %.3g\n", m; exit (m > 1e-12) }' \
+      forces_ref.dump "forces_$t.dump" || status=1
+  awk 'FNR==NR { if (FNR>9) for (k=2;k<=4;k++) ref[FNR,k]=$k; next }
+       FNR>9 { for (k=2;k<=4;k++) { d=ref[FNR,k]-$k; if (d<0) d=-d; if (d>m) m=d } }
+       END { printf "'"$t"' positions after 200 steps: max diff %.3g m (limit 1e-8 m = 1e-6 d)\n", m; exit (m > 1e-8) }' \
+      pos_ref.dump "pos_$t.dump" || status=1
+  b=$(grep '^RESULT' "log_$t" | tail -n 1 | sed 's/.*broken_total=\([0-9.]*\).*/\1/')
+  awk -v a="$broken_ref" -v b="$b" -v t="$t" 'BEGIN { d=(a-b)/a; if (d<0) d=-d;
+      printf "%s broken bonds %s vs %s (rel diff %.4f)\n", t, b, a, d; exit (d > 0.01) }' || status=1
+done
+exit $status
