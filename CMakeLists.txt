@@ -73,12 +73,11 @@ set_target_properties(lmp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR
 add_dependencies(lmp runwaydemplugin)
 
 # wrapper for the stock LAMMPS executable (for plugin tests and comparisons)
-file(WRITE ${CMAKE_BINARY_DIR}/lmp_stock.tmp
+file(WRITE ${CMAKE_BINARY_DIR}/lmp_stock
   "#!/bin/sh\n# stock LAMMPS ${LAMMPS_VERSION_STRING}, unmodified, from the runwaydem cache\n"
   "LD_LIBRARY_PATH=\"${LAMMPS_STOCK_DIR}/install/lib\${LD_LIBRARY_PATH:+:\$LD_LIBRARY_PATH}\" exec \"${LAMMPS_STOCK_LMP}\" \"\$@\"\n")
-file(COPY ${CMAKE_BINARY_DIR}/lmp_stock.tmp DESTINATION ${CMAKE_BINARY_DIR}/stock
-  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
-file(RENAME ${CMAKE_BINARY_DIR}/stock/lmp_stock.tmp ${CMAKE_BINARY_DIR}/lmp_stock)
+file(CHMOD ${CMAKE_BINARY_DIR}/lmp_stock
+  PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 set(RUNWAYDEM_STOCK_LMP ${CMAKE_BINARY_DIR}/lmp_stock)
 
 # ---------------------------------------------------------------------------

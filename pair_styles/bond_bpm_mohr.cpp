@@ -12,6 +12,7 @@
 #include "bond_bpm_mohr.h"
 
 #include "material.h"
+#include "mohr_common.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -30,6 +31,8 @@
 #include <vector>
 
 using namespace LAMMPS_NS;
+using MohrCommon::MACRO;
+using MohrCommon::MICRO;
 
 static constexpr double EPSILON = 1e-10;
 static constexpr double DT_FRACTION = 0.2;    // recommended dt = 0.2 sqrt(m_eff / Kn)_min
@@ -250,43 +253,17 @@ void BondBPMMohr::compute(int eflag, int vflag)
     }
 
     // relative velocity of the contact point, split into normal and tangential parts
-    double vrx = v[i1][0] - v[i2][0];
-    double vry = v[i1][1] - v[i2][1];
-    double vrz = v[i1][2] - v[i2][2];
-    const double vn = vrx * nx + vry * ny + vrz * nz;
-    double vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
-    if (rot_flag) {
-      // v_c = v1 + w1 x (-a1 n) - v2 - w2 x (a2 n) = vr - (a1 w1 + a2 w2) x n
-      const double wx = a1 * omega[i1][0] + a2 * omega[i2][0];
-      const double wy = a1 * omega[i1][1] + a2 * omega[i2][1];
-      const double wz = a1 * omega[i1][2] + a2 * omega[i2][2];
-      vtx -= wy * nz - wz * ny;
-      vty -= wz * nx - wx * nz;
-      vtz -= wx * ny - wy * nx;
-    }
+    const double nv[3] = {nx, ny, nz};
+    double vt[3];
+    const double vn = MohrCommon::tangential_velocity(v[i1], v[i2], rot_flag ? omega[i1] : nullptr,
+                                                      rot_flag ? omega[i2] : nullptr, a1, a2, nv, vt);
+    const double vtx = vt[0], vty = vt[1], vtz = vt[2];
 
     // shear displacement: rotate into the current contact plane keeping its
     // magnitude, then add this step's tangential displacement
-    double sx = hist[1], sy = hist[2], sz = hist[3];
-    if (shearupdate) {
-      const double smag2 = sx * sx + sy * sy + sz * sz;
-      if (smag2 > 0.0) {
-        const double sdn = sx * nx + sy * ny + sz * nz;
-        sx -= sdn * nx;
-        sy -= sdn * ny;
-        sz -= sdn * nz;
-        const double snew2 = sx * sx + sy * sy + sz * sz;
-        if (snew2 > 0.0) {
-          const double scale = sqrt(smag2 / snew2);
-          sx *= scale;
-          sy *= scale;
-          sz *= scale;
-        }
-      }
-      sx += vtx * dt;
-      sy += vty * dt;
-      sz += vtz * dt;
-    }
+    double sv[3] = {hist[1], hist[2], hist[3]};
+    if (shearupdate) MohrCommon::update_shear(sv, nv, vt, dt);
+    const double sx = sv[0], sy = sv[1], sz = sv[2];
     const double fs = ks_b * sqrt(sx * sx + sy * sy + sz * sz);
 
     // failure: tension first (Xn > Xb), then Mohr-Coulomb shear, Eq. (5)
@@ -425,51 +402,26 @@ void BondBPMMohr::allocate()
 
 void BondBPMMohr::coeff(int narg, char **arg)
 {
-  if (narg < 2)
-    error->all(FLERR, "Incorrect args for bond_coeff bpm/mohr: expected N micro|macro and 5 values");
+  if (narg < 1) error->all(FLERR, "Incorrect args for bond_coeff bpm/mohr: expected N micro|macro and 5 values");
   if (!allocated) allocate();
 
   int ilo, ihi;
   utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
 
-  const std::string kind = arg[1];
-  int m;
-  if (kind == "micro")
-    m = MICRO;
-  else if (kind == "macro")
-    m = MACRO;
-  else
-    error->all(FLERR, "Illegal bond_coeff bpm/mohr: unknown parameter form '{}' (use micro or macro)",
-               kind);
-  if (narg < 7)
-    error->all(FLERR, "Illegal bond_coeff bpm/mohr {}: expected 5 values, got {}", kind, narg - 2);
-
-  double val[5];
-  for (int k = 0; k < 5; k++) val[k] = utils::numeric(FLERR, arg[2 + k], false, lmp);
-
-  double bn = 0.0, bt = 0.0;
-  int iarg = 7;
-  while (iarg < narg) {
-    if (strcmp(arg[iarg], "damp") == 0) {
-      if (iarg + 3 > narg)
-        error->all(FLERR, "Illegal bond_coeff bpm/mohr: damp needs two values (beta_n beta_t)");
-      bn = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      bt = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (bn < 0.0) error->all(FLERR, "Illegal bond_coeff bpm/mohr: damping ratio beta_n = {} < 0", bn);
-      if (bt < 0.0) error->all(FLERR, "Illegal bond_coeff bpm/mohr: damping ratio beta_t = {} < 0", bt);
-      iarg += 3;
-    } else
-      error->all(FLERR, "Illegal bond_coeff bpm/mohr: unknown keyword '{}'", arg[iarg]);
-  }
+  const auto c = MohrCommon::parse_coeff(lmp, "bond_coeff bpm/mohr", 5, narg - 1, &arg[1]);
+  const int m = c.mode;
+  const double *val = c.val;
+  const double bn = c.beta_n, bt = c.beta_t;
 
   runwaydem::MicroScaling s;
   if (m == MICRO) {
+    // Kn, Xb, Fs0 must be > 0; Ks, mu_p >= 0
     static const char *names[5] = {"Kn", "Ks", "Xb", "Fs0", "mu_p"};
-    if (val[0] <= 0.0) error->all(FLERR, "Illegal bond_coeff bpm/mohr micro: {} = {} must be > 0", names[0], val[0]);
-    if (val[1] < 0.0) error->all(FLERR, "Illegal bond_coeff bpm/mohr micro: {} = {} must be >= 0", names[1], val[1]);
-    if (val[2] <= 0.0) error->all(FLERR, "Illegal bond_coeff bpm/mohr micro: {} = {} must be > 0", names[2], val[2]);
-    if (val[3] <= 0.0) error->all(FLERR, "Illegal bond_coeff bpm/mohr micro: {} = {} must be > 0", names[3], val[3]);
-    if (val[4] < 0.0) error->all(FLERR, "Illegal bond_coeff bpm/mohr micro: {} = {} must be >= 0", names[4], val[4]);
+    static const bool zero_ok[5] = {false, true, false, false, true};
+    for (int k = 0; k < 5; k++)
+      if (val[k] < 0.0 || (val[k] == 0.0 && !zero_ok[k]))
+        error->all(FLERR, "Illegal bond_coeff bpm/mohr micro: {} = {} must be {} 0", names[k],
+                   val[k], zero_ok[k] ? ">=" : ">");
     s.kn1 = val[0];
     s.ks1 = val[1];
     s.xb1 = val[2];

@@ -19,7 +19,6 @@ namespace LAMMPS_NS {
 
 class BondBPMMohr : public BondBPM {
  public:
-  enum Mode { MICRO = 0, MACRO = 1 };
   enum Failure { TENSION = 1, SHEAR = 2 };
 
   BondBPMMohr(class LAMMPS *);
@@ -40,7 +39,7 @@ class BondBPMMohr : public BondBPM {
   double omega2_max;
 
  protected:
-  int *mode;                                    // MICRO or MACRO per type
+  int *mode;                                    // MohrCommon::MICRO or MACRO per type
   double *kn, *ks, *xb, *fs0, *mup;             // micro values, or per-unit-d scaling (MACRO)
   double *E, *nu, *ft, *fc, *mu;                // macro inputs (MACRO only, for restart/data)
   double *betan, *betat;                        // damping ratios

@@ -12,6 +12,7 @@
 #include "pair_mohr_contact.h"
 
 #include "material.h"
+#include "mohr_common.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -27,6 +28,8 @@
 #include <string>
 
 using namespace LAMMPS_NS;
+using MohrCommon::MACRO;
+using MohrCommon::MICRO;
 
 /* ---------------------------------------------------------------------- */
 
@@ -158,40 +161,14 @@ void PairMohrContact::compute(int eflag, int vflag)
       const double fn_mag = kn_c * overlap;   // = -Fn, compressive magnitude
 
       // relative velocity at the contact point
-      const double vrx = v[i][0] - v[j][0];
-      const double vry = v[i][1] - v[j][1];
-      const double vrz = v[i][2] - v[j][2];
-      const double vn = vrx * nx + vry * ny + vrz * nz;
-      double vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
+      const double nv[3] = {nx, ny, nz};
       const double a1 = radi - 0.5 * overlap, a2 = radj - 0.5 * overlap;
-      const double wx = a1 * omega[i][0] + a2 * omega[j][0];
-      const double wy = a1 * omega[i][1] + a2 * omega[j][1];
-      const double wz = a1 * omega[i][2] + a2 * omega[j][2];
-      vtx -= wy * nz - wz * ny;
-      vty -= wz * nx - wx * nz;
-      vtz -= wx * ny - wy * nx;
+      double vt[3];
+      const double vn = MohrCommon::tangential_velocity(v[i], v[j], omega[i], omega[j], a1, a2, nv, vt);
+      const double vtx = vt[0], vty = vt[1], vtz = vt[2];
 
       touch[jj] = 1;
-      if (shearupdate) {
-        // rotate the stored displacement into the contact plane, keep its size
-        const double smag2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
-        if (smag2 > 0.0) {
-          const double sdn = shear[0] * nx + shear[1] * ny + shear[2] * nz;
-          shear[0] -= sdn * nx;
-          shear[1] -= sdn * ny;
-          shear[2] -= sdn * nz;
-          const double snew2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
-          if (snew2 > 0.0) {
-            const double scale = sqrt(smag2 / snew2);
-            shear[0] *= scale;
-            shear[1] *= scale;
-            shear[2] *= scale;
-          }
-        }
-        shear[0] += vtx * update->dt;
-        shear[1] += vty * update->dt;
-        shear[2] += vtz * update->dt;
-      }
+      if (shearupdate) MohrCommon::update_shear(shear, nv, vt, update->dt);
 
       // Coulomb limit, Eq. (6): |Ks Xs| <= mu_p |Fn|; on sliding the spring
       // is reset to the limit (the slip is irreversible)
@@ -281,34 +258,10 @@ void PairMohrContact::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  const std::string kind = arg[2];
-  int m;
-  if (kind == "micro")
-    m = MICRO;
-  else if (kind == "macro")
-    m = MACRO;
-  else
-    error->all(FLERR, "Illegal pair_coeff mohr/contact: unknown parameter form '{}' (use micro or macro)", kind);
-  if (narg < 6)
-    error->all(FLERR, "Illegal pair_coeff mohr/contact {}: expected 3 values, got {}", kind, narg - 3);
-
-  double val[3];
-  for (int k = 0; k < 3; k++) val[k] = utils::numeric(FLERR, arg[3 + k], false, lmp);
-
-  double bn = 0.0, bt = 0.0;
-  int iarg = 6;
-  while (iarg < narg) {
-    if (strcmp(arg[iarg], "damp") == 0) {
-      if (iarg + 3 > narg)
-        error->all(FLERR, "Illegal pair_coeff mohr/contact: damp needs two values (beta_n beta_t)");
-      bn = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      bt = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (bn < 0.0) error->all(FLERR, "Illegal pair_coeff mohr/contact: damping ratio beta_n = {} < 0", bn);
-      if (bt < 0.0) error->all(FLERR, "Illegal pair_coeff mohr/contact: damping ratio beta_t = {} < 0", bt);
-      iarg += 3;
-    } else
-      error->all(FLERR, "Illegal pair_coeff mohr/contact: unknown keyword '{}'", arg[iarg]);
-  }
+  const auto c = MohrCommon::parse_coeff(lmp, "pair_coeff mohr/contact", 3, narg - 2, &arg[2]);
+  const int m = c.mode;
+  const double *val = c.val;
+  const double bn = c.beta_n, bt = c.beta_t;
 
   double k1, k2, k3;
   if (m == MICRO) {

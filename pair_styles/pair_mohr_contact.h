@@ -22,7 +22,6 @@ namespace LAMMPS_NS {
 // replaces its contact law and coefficients.
 class PairMohrContact : public PairGranHookeHistory {
  public:
-  enum Mode { MICRO = 0, MACRO = 1 };
 
   PairMohrContact(class LAMMPS *);
   ~PairMohrContact() override;
@@ -39,7 +38,7 @@ class PairMohrContact : public PairGranHookeHistory {
   void *extract(const char *, int &) override;
 
  protected:
-  int **pmode;                    // MICRO or MACRO per type pair
+  int **pmode;                    // MohrCommon::MICRO or MACRO per type pair
   double **pkn, **pks, **pmup;    // micro values or per-unit-d scaling (MACRO)
   double **pE, **pnu, **pmu;      // macro inputs (for restart)
   double **pbn, **pbt;            // damping ratios

@@ -30,32 +30,23 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
                                                                          void *regfunc)
 {
   auto reg = (lammpsplugin_regfunc) regfunc;
-  lammpsplugin_t p;
-  p.version = LAMMPS_VERSION;
-  p.author = AUTHOR;
-  p.handle = handle;
-
-  p.style = "bond";
-  p.name = "bpm/mohr";
-  p.info = "runwaydem breakable normal+shear spring bond with Mohr-Coulomb strength";
-  p.creator.v1 = (lammpsplugin_factory1 *) &create1<BondBPMMohr>;
-  (*reg)(&p, lmp);
-
-  p.style = "pair";
-  p.name = "mohr/contact";
-  p.info = "runwaydem compression-only spring contact with Coulomb friction";
-  p.creator.v1 = (lammpsplugin_factory1 *) &create1<PairMohrContact>;
-  (*reg)(&p, lmp);
-
-  p.style = "compute";
-  p.name = "bpm/mohr/broken";
-  p.info = "runwaydem broken-bond counts by failure mode";
-  p.creator.v2 = (lammpsplugin_factory2 *) &create2<ComputeBPMMohrBroken>;
-  (*reg)(&p, lmp);
-
-  p.style = "command";
-  p.name = "create_bonds/gap";
-  p.info = "runwaydem bonding by surface gap relative to the mean diameter";
-  p.creator.v1 = (lammpsplugin_factory1 *) &create1<CreateBondsGap>;
-  (*reg)(&p, lmp);
+  auto add = [&](const char *style, const char *name, const char *info, void *creator) {
+    lammpsplugin_t p;
+    p.version = LAMMPS_VERSION;
+    p.style = style;
+    p.name = name;
+    p.info = info;
+    p.author = AUTHOR;
+    p.creator.v1 = (lammpsplugin_factory1 *) creator;    // v1/v2 share the union slot
+    p.handle = handle;
+    (*reg)(&p, lmp);
+  };
+  add("bond", "bpm/mohr", "runwaydem breakable normal+shear spring bond with Mohr-Coulomb strength",
+      (void *) &create1<BondBPMMohr>);
+  add("pair", "mohr/contact", "runwaydem compression-only spring contact with Coulomb friction",
+      (void *) &create1<PairMohrContact>);
+  add("compute", "bpm/mohr/broken", "runwaydem broken-bond counts by failure mode",
+      (void *) &create2<ComputeBPMMohrBroken>);
+  add("command", "create_bonds/gap", "runwaydem bonding by surface gap relative to the mean diameter",
+      (void *) &create1<CreateBondsGap>);
 }

@@ -1,0 +1,46 @@
+/* ----------------------------------------------------------------------
+   runwaydem - coefficient syntax shared by bpm/mohr and mohr/contact
+------------------------------------------------------------------------- */
+
+#include "mohr_common.h"
+
+#include "error.h"
+#include "lammps.h"
+#include "utils.h"
+
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+
+MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int nvalues, int narg,
+                                              char **arg)
+{
+  Error *error = lmp->error;
+  CoeffArgs c;
+  if (narg < 1) error->all(FLERR, "Illegal {}: expected micro or macro and {} values", cmd, nvalues);
+  const std::string kind = arg[0];
+  if (kind == "micro")
+    c.mode = MICRO;
+  else if (kind == "macro")
+    c.mode = MACRO;
+  else
+    error->all(FLERR, "Illegal {}: unknown parameter form '{}' (use micro or macro)", cmd, kind);
+  if (narg < 1 + nvalues)
+    error->all(FLERR, "Illegal {} {}: expected {} values, got {}", cmd, kind, nvalues, narg - 1);
+  for (int k = 0; k < nvalues; k++) c.val[k] = utils::numeric(FLERR, arg[1 + k], false, lmp);
+
+  int iarg = 1 + nvalues;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "damp") == 0) {
+      if (iarg + 3 > narg) error->all(FLERR, "Illegal {}: damp needs two values (beta_n beta_t)", cmd);
+      c.beta_n = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      c.beta_t = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (c.beta_n < 0.0) error->all(FLERR, "Illegal {}: damping ratio beta_n = {} < 0", cmd, c.beta_n);
+      if (c.beta_t < 0.0) error->all(FLERR, "Illegal {}: damping ratio beta_t = {} < 0", cmd, c.beta_t);
+      iarg += 3;
+    } else
+      error->all(FLERR, "Illegal {}: unknown keyword '{}'", cmd, arg[iarg]);
+  }
+  return c;
+}

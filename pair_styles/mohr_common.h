@@ -1,0 +1,79 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   runwaydem - pieces shared by bond_style bpm/mohr and pair_style
+   mohr/contact: contact kinematics and the coefficient syntax
+     <micro|macro> v1 ... vN [damp beta_n beta_t]
+------------------------------------------------------------------------- */
+
+#ifndef LMP_MOHR_COMMON_H
+#define LMP_MOHR_COMMON_H
+
+#include <cmath>
+
+namespace LAMMPS_NS {
+class LAMMPS;
+
+namespace MohrCommon {
+
+enum Mode { MICRO = 0, MACRO = 1 };
+
+struct CoeffArgs {
+  int mode = MICRO;
+  double val[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  double beta_n = 0.0, beta_t = 0.0;
+};
+
+// Parse arg[0] = micro|macro, arg[1..nvalues], then optional `damp bn bt`.
+// `cmd` names the command in error messages (e.g. "bond_coeff bpm/mohr").
+CoeffArgs parse_coeff(LAMMPS *lmp, const char *cmd, int nvalues, int narg, char **arg);
+
+// Tangential relative velocity of the contact point of spheres 1 and 2 with
+// lever arms a1, a2 along the unit normal n (from 2 to 1):
+//   v_c = v1 + w1 x (-a1 n) - v2 - w2 x (a2 n) = vr - (a1 w1 + a2 w2) x n,
+// minus its normal part.  w1, w2 may be null (no rotation).  Returns vr.n.
+inline double tangential_velocity(const double *v1, const double *v2, const double *w1,
+                                  const double *w2, double a1, double a2, const double n[3],
+                                  double vt[3])
+{
+  const double vrx = v1[0] - v2[0], vry = v1[1] - v2[1], vrz = v1[2] - v2[2];
+  const double vn = vrx * n[0] + vry * n[1] + vrz * n[2];
+  vt[0] = vrx - vn * n[0];
+  vt[1] = vry - vn * n[1];
+  vt[2] = vrz - vn * n[2];
+  if (w1) {
+    const double wx = a1 * w1[0] + a2 * w2[0];
+    const double wy = a1 * w1[1] + a2 * w2[1];
+    const double wz = a1 * w1[2] + a2 * w2[2];
+    vt[0] -= wy * n[2] - wz * n[1];
+    vt[1] -= wz * n[0] - wx * n[2];
+    vt[2] -= wx * n[1] - wy * n[0];
+  }
+  return vn;
+}
+
+// Rotate a stored shear displacement into the plane normal to n, keeping its
+// magnitude, then add this step's tangential displacement vt*dt.
+inline void update_shear(double s[3], const double n[3], const double vt[3], double dt)
+{
+  const double smag2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
+  if (smag2 > 0.0) {
+    const double sdn = s[0] * n[0] + s[1] * n[1] + s[2] * n[2];
+    s[0] -= sdn * n[0];
+    s[1] -= sdn * n[1];
+    s[2] -= sdn * n[2];
+    const double snew2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
+    if (snew2 > 0.0) {
+      const double scale = std::sqrt(smag2 / snew2);
+      s[0] *= scale;
+      s[1] *= scale;
+      s[2] *= scale;
+    }
+  }
+  s[0] += vt[0] * dt;
+  s[1] += vt[1] * dt;
+  s[2] += vt[2] * dt;
+}
+
+}    // namespace MohrCommon
+}    // namespace LAMMPS_NS
+
+#endif
