@@ -41,12 +41,12 @@ list(REMOVE_ITEM _deck_env "LAMMPS_PLUGIN_PATH=${CMAKE_BINARY_DIR}/plugins")
 foreach(np 1 2)
   add_test(NAME deck_beam_np${np}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_deck.sh ${np} ${CMAKE_BINARY_DIR}/lmp
-            ${CMAKE_SOURCE_DIR}/examples/beam/in.beam ${CMAKE_CURRENT_SOURCE_DIR}/reference/beam.txt 0.05)
+            ${CMAKE_SOURCE_DIR}/examples/beam/in.beam ${CMAKE_CURRENT_SOURCE_DIR}/reference/beam.txt 0.01)
   set_tests_properties(deck_beam_np${np} PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 300)
 endforeach()
 add_test(NAME deck_beam_stock_plugin
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_deck.sh 1 ${RUNWAYDEM_STOCK_LMP}
-          ${CMAKE_CURRENT_SOURCE_DIR}/decks/plugin_wrapper.in ${CMAKE_CURRENT_SOURCE_DIR}/reference/beam.txt 0.05
+          ${CMAKE_CURRENT_SOURCE_DIR}/decks/plugin_wrapper.in ${CMAKE_CURRENT_SOURCE_DIR}/reference/beam.txt 0.01
           -var plugin ${CMAKE_BINARY_DIR}/plugins/runwaydemplugin.so
           -var deck ${CMAKE_SOURCE_DIR}/examples/beam/in.beam)
 set_tests_properties(deck_beam_stock_plugin PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 300)
@@ -64,3 +64,9 @@ add_test(NAME dem_params_bad_nu_message
 set_tests_properties(dem_params_bad_nu_message PROPERTIES PASS_REGULAR_EXPRESSION "nu = 0.283 .*nu >= 0.2 gives Ks <= 0")
 add_test(NAME dem_params_help COMMAND ${CMAKE_BINARY_DIR}/dem-params --help)
 set_tests_properties(dem_params_help PROPERTIES PASS_REGULAR_EXPRESSION "Eqs. \\(7\\)-\\(11\\)")
+
+# rank (1, 2, 4) and newton-pair (on/off) invariance of bpm/mohr + mohr/contact
+add_test(NAME invariance_ranks_newton
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_invariance.sh ${CMAKE_BINARY_DIR}/lmp
+          ${CMAKE_CURRENT_SOURCE_DIR}/decks/invariance.in)
+set_tests_properties(invariance_ranks_newton PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Rank and newton invariance of bpm/mohr + mohr/contact on a bonded packing of
-# about 3,000 spheres: initial forces equal to 1e-12 relative for 1, 2, 4 ranks
+# about 3,100 spheres: initial forces equal to 1e-12 relative for 1, 2, 4 ranks
 # and newton pair on/off; after 200 steps with breakage, positions agree to
 # 1e-6 of the mean diameter and broken-bond counts within 1%.
 #   test_invariance.sh <lmp> <deck>
@@ -23,11 +23,12 @@ broken_ref=$(grep '^RESULT' log_ref | tail -n 1 | sed 's/.*broken_total=\([0-9.]
 echo "reference (1 rank, newton pair on): broken bonds after 200 steps = $broken_ref"
 [ "${broken_ref%.*}" -gt 0 ] || { echo "FAIL: no bond broke in the reference run"; status=1; }
 for t in np1off np2 np4 np2off; do
-  # forces at step 0 (skip the 9 header lines)
+  # forces and torques at step 0 (skip the 9 header lines); relative to |a|+|b|
   awk 'FNR==NR { if (FNR>9) for (k=2;k<=7;k++) ref[FNR,k]=$k; next }
-       FNR>9 { for (k=2;k<=7;k++) { a=ref[FNR,k]; b=$k; s=(a<0?-a:a)+(b<0?-b:b); d=(a-b<0?b-a:a-b);
-               if (d > 1e-12*s + 1e-300 && d > m) m=d/s } }
-       END { printf "'"$t"' forces: max rel diff %.3g\n", m; exit (m > 1e-12) }' \
+       FNR>9 { for (k=2;k<=7;k++) { a=ref[FNR,k]; b=$k; s=(a<0?-a:a)+(b<0?-b:b);
+               if (s > 0) { nz++; d=(a-b<0?b-a:a-b)/s; if (d>m) m=d } } }
+       END { printf "'"$t"' forces: %d non-zero components, max rel diff %.3g (limit 1e-12)\n", nz, m;
+             exit (m > 1e-12 || nz < 1000) }' \
       forces_ref.dump "forces_$t.dump" || status=1
   awk 'FNR==NR { if (FNR>9) for (k=2;k<=4;k++) ref[FNR,k]=$k; next }
        FNR>9 { for (k=2;k<=4;k++) { d=ref[FNR,k]-$k; if (d<0) d=-d; if (d>m) m=d } }
