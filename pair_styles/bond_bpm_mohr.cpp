@@ -23,6 +23,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "output.h"
 #include "update.h"
 
 #include <cmath>
@@ -56,7 +57,7 @@ BondBPMMohr::BondBPMMohr(LAMMPS *_lmp) :
   single_extra = 3;
   svector = new double[3];
 
-  nbroken_local[0] = nbroken_local[1] = nbroken_local[2] = 0.0;
+  for (int k = 0; k < 3; k++) nbroken_local[k] = nbroken_global[k] = 0.0;
   omega2_max = 0.0;
   break_mode = break_fn = break_fs = 0.0;
 }
@@ -346,6 +347,19 @@ void BondBPMMohr::compute(int eflag, int vflag)
     MPI_Allreduce(&w2max, &omega2_max, 1, MPI_DOUBLE, MPI_MAX, world);
     timestep_advice();
   }
+
+  // restart files are written by rank 0 alone: sum the counts beforehand
+  if (output->restart_flag && update->ntimestep == output->next_restart) sync_counts();
+}
+
+/* ----------------------------------------------------------------------
+   collective: sum the broken-bond counts over ranks for restart files
+   (called from init_style, which write_restart runs, and on restart steps)
+------------------------------------------------------------------------- */
+
+void BondBPMMohr::sync_counts()
+{
+  MPI_Allreduce(nbroken_local, nbroken_global, 3, MPI_DOUBLE, MPI_SUM, world);
 }
 
 /* ----------------------------------------------------------------------
@@ -482,6 +496,7 @@ void BondBPMMohr::init_style()
                "bpm/sphere)");
 
   rot_flag = (atom->omega_flag && atom->torque_flag) ? 1 : 0;
+  sync_counts();
   if (atom->radius_flag == 0 && rot_flag)
     error->all(FLERR, "Bond bpm/mohr with rotating particles needs per-atom radius");
 
@@ -569,9 +584,7 @@ void BondBPMMohr::write_restart(FILE *fp)
   fwrite(&mode[1], sizeof(int), nt, fp);
   for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat})
     fwrite(&a[1], sizeof(double), nt, fp);
-  double counts[3];
-  MPI_Reduce(nbroken_local, counts, 3, MPI_DOUBLE, MPI_SUM, 0, world);
-  fwrite(counts, sizeof(double), 3, fp);
+  fwrite(nbroken_global, sizeof(double), 3, fp);
 }
 
 /* ---------------------------------------------------------------------- */

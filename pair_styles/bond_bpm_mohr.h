@@ -35,6 +35,8 @@ class BondBPMMohr : public BondBPM {
 
   // cumulative broken-bond counts on this rank: [0] total, [1] tension, [2] shear
   double nbroken_local[3];
+  // their sum over ranks at the last sync_counts() (what restart files store)
+  double nbroken_global[3];
   // largest Kn/m_eff over the bonds of this rank at the last setup (for time step advice)
   double omega2_max;
 
@@ -54,6 +56,7 @@ class BondBPMMohr : public BondBPM {
   void bond_params(int, int, int, double &, double &, double &, double &, double &) const;
   double reduced_mass(int, int) const;
   void timestep_advice();
+  void sync_counts();
 
   void pack_mode(int, int, int);
   void pack_fn(int, int, int);

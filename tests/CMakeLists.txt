@@ -70,3 +70,10 @@ add_test(NAME invariance_ranks_newton
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_invariance.sh ${CMAKE_BINARY_DIR}/lmp
           ${CMAKE_CURRENT_SOURCE_DIR}/decks/invariance.in)
 set_tests_properties(invariance_ranks_newton PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
+
+# restart mid-run continues the uninterrupted run (bond and contact history included)
+foreach(np 1 2)
+  add_test(NAME restart_continuation_np${np}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.sh ${np} ${CMAKE_BINARY_DIR}/lmp ${CMAKE_CURRENT_SOURCE_DIR}/decks)
+  set_tests_properties(restart_continuation_np${np} PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
+endforeach()
