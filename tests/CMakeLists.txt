@@ -77,3 +77,8 @@ foreach(np 1 2)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.sh ${np} ${CMAKE_BINARY_DIR}/lmp ${CMAKE_CURRENT_SOURCE_DIR}/decks)
   set_tests_properties(restart_continuation_np${np} PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
 endforeach()
+
+# energy conservation of the elastic bonded model (Ks = 0) and drift with shear springs
+add_test(NAME energy_conservation
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_energy.sh ${CMAKE_BINARY_DIR}/lmp ${CMAKE_CURRENT_SOURCE_DIR}/decks/energy.in)
+set_tests_properties(energy_conservation PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
