@@ -229,3 +229,38 @@ TEST_F(BondMohrTest, RequiresNewtonBondOff)
             "bond_coeff 1 micro 1e8 1e7 1e-6 100 0.1"});
   TEST_FAILURE("Newton bond off", command("create_bonds/gap all all 1 0.01"));
 }
+
+TEST_F(BondMohrTest, GapBondingScalesWithDiameterAndMapsInterfaceTypes)
+{
+  // a row of spheres of diameters 10, 20, 10 mm with surface gaps of 0.5 mm and 1.5 mm:
+  // gap fraction 0.05 of the mean diameter (15 mm -> 0.75 mm) bonds only the first pair
+  commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off", "comm_modify vel yes",
+            "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1",
+            "create_box 2 box bond/types 2 extra/bond/per/atom 4 extra/special/per/atom 4",
+            "create_atoms 1 single 0 0 0", "create_atoms 2 single 0.0155 0 0",
+            "create_atoms 1 single 0.0320 0 0", "set atom 1 diameter 0.01", "set atom 2 diameter 0.02",
+            "set atom 3 diameter 0.01", "set type * density 2380", "special_bonds lj 0 1 1 coul 1 1 1",
+            "pair_style mohr/contact", "pair_coeff * * micro 1e8 1e7 0.1", "bond_style bpm/mohr",
+            "bond_coeff * micro 1e8 1e7 1e-6 100 0.1", "create_bonds/gap all all 1 0.05 map 1 2 2"});
+  EXPECT_EQ(lmp->atom->nbonds, 1);
+  // the 1-2 bond is an interface bond: type 2 from the map
+  const int i = local(1);
+  ASSERT_EQ(lmp->atom->num_bond[i], 1);
+  EXPECT_EQ(lmp->atom->bond_type[i][0], 2);
+  EXPECT_EQ(lmp->atom->bond_atom[i][0], 2);
+  // 1.5 mm gap < 0.15 x 15 mm: a larger fraction bonds the second pair too (type 2 again);
+  // the first pair is already bonded and is not bonded twice
+  command("create_bonds/gap all all 1 0.15 map 1 2 2");
+  EXPECT_EQ(lmp->atom->nbonds, 2);
+}
+
+TEST_F(BondMohrTest, ComputeBrokenBadInput)
+{
+  commands({"units si", "atom_style bpm/sphere", "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1",
+            "create_box 1 box bond/types 1 extra/bond/per/atom 4"});
+  TEST_FAILURE("takes no arguments", command("compute nb all bpm/mohr/broken extra"));
+  command("bond_style zero");
+  command("bond_coeff *");
+  command("compute nb all bpm/mohr/broken");
+  TEST_FAILURE("requires bond_style bpm/mohr, not zero", command("run 0"));
+}
