@@ -23,7 +23,8 @@ std::string fmtd(double v)
 class BondMohrTest : public LAMMPSTest {
  protected:
   // two spheres of diameter D touching along x, bonded, held by fix move
-  void two_particles(const std::string &bond_coeff = "", double dt = 1e-6)
+  void two_particles(const std::string &bond_coeff = "", double dt = 1e-6,
+                     const std::string &bond_style = "bond_style bpm/mohr")
   {
     commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off",
               "comm_modify vel yes", "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1",
@@ -32,7 +33,7 @@ class BondMohrTest : public LAMMPSTest {
               "set type 1 diameter " + fmtd(D), "set type 1 density 2380",
               "special_bonds lj 0 1 1 coul 1 1 1", "pair_style mohr/contact",
               "pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP),
-              "bond_style bpm/mohr",
+              bond_style,
               bond_coeff.empty() ? "bond_coeff 1 micro " + fmtd(KN) + " " + fmtd(KS) + " " +
                       fmtd(XB) + " " + fmtd(FS0) + " " + fmtd(MUP)
                                  : bond_coeff,
@@ -75,7 +76,7 @@ TEST_F(BondMohrTest, TensileForceAtGivenStretch)
 TEST_F(BondMohrTest, BreaksOnFirstStepBeyondXb)
 {
   // atom 2 moves away at v; Xn(step k) = v dt k; Xb = 6.17e-7 lies between k = 6 and 7
-  two_particles("", 1e-6);
+  two_particles("", 1e-6, "bond_style bpm/mohr store/local brk 1 id1 id2 time mode fn fs");
   commands({"group one id 1", "group two id 2", "fix hold one move linear 0 0 0",
             "fix pull two move linear 0.1 0 0"});
   command("run 6");
@@ -85,6 +86,17 @@ TEST_F(BondMohrTest, BreaksOnFirstStepBeyondXb)
   EXPECT_EQ(broken(0), 1.0) << "did not break on the first step with Xn > Xb";
   EXPECT_EQ(broken(1), 1.0);    // tension
   EXPECT_EQ(broken(2), 0.0);
+  // the failure record: ids, step, mode 1 (tension), Fn = Kn Xn at failure (Xn = 7e-7)
+  auto *rec = lmp->modify->get_fix_by_id("brk");
+  ASSERT_NE(rec, nullptr);
+  ASSERT_EQ(rec->size_local_rows, 1);
+  double **row = rec->array_local;
+  EXPECT_EQ(row[0][0], 1.0);
+  EXPECT_EQ(row[0][1], 2.0);
+  EXPECT_EQ(row[0][2], 7.0);
+  EXPECT_EQ(row[0][3], 1.0);
+  EXPECT_NEAR(row[0][4], KN * 7e-7, 1e-6 * KN * 7e-7);
+  EXPECT_NEAR(row[0][5], 0.0, 1e-9);
   // after breaking, tension gives zero force (pair is compression-only)
   EXPECT_EQ(fx(1), 0.0);
   command("run 5");
