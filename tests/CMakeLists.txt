@@ -9,6 +9,9 @@ set(RUNWAYDEM_TEST_ENV
 add_executable(test_material test_material.cpp)
 target_link_libraries(test_material PRIVATE runwaydem_core GTest::gtest_main)
 add_test(NAME material COMMAND test_material)
+add_executable(test_projectile_geometry test_projectile_geometry.cpp)
+target_link_libraries(test_projectile_geometry PRIVATE runwaydem_core GTest::gtest_main)
+add_test(NAME projectile_geometry COMMAND test_projectile_geometry)
 
 # in-process LAMMPS tests of the styles (the plugin is loaded via LAMMPS_PLUGIN_PATH)
 function(runwaydem_style_test name)
