@@ -393,6 +393,7 @@ void *PairMohrContact::extract(const char *str, int &dim)
   if (strcmp(str, "kn") == 0) return (void *) pkn;
   if (strcmp(str, "ks") == 0) return (void *) pks;
   if (strcmp(str, "mu_p") == 0) return (void *) pmup;
+  if (strcmp(str, "mode") == 0) return (void *) pmode;    // MohrCommon::MICRO or MACRO
   dim = 0;
   return nullptr;
 }

@@ -9,6 +9,7 @@
 #include "bond_bpm_mohr.h"
 #include "compute_bpm_mohr_broken.h"
 #include "create_bonds_gap.h"
+#include "fix_projectile.h"
 #include "pair_mohr_contact.h"
 
 using namespace LAMMPS_NS;
@@ -47,6 +48,8 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
       (void *) &create1<PairMohrContact>);
   add("compute", "bpm/mohr/broken", "runwaydem broken-bond counts by failure mode",
       (void *) &create2<ComputeBPMMohrBroken>);
+  add("fix", "projectile", "runwaydem rigid analytic-nose projectile with penalty contact",
+      (void *) &create2<FixProjectile>);
   add("command", "create_bonds/gap", "runwaydem bonding by surface gap relative to the mean diameter",
       (void *) &create1<CreateBondsGap>);
 }

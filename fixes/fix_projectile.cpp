@@ -1,0 +1,761 @@
+/* ----------------------------------------------------------------------
+   runwaydem - fix projectile (doc/fix_projectile.md)
+
+   Rigid axisymmetric body (nose + shank + rear face) interacting with the
+   spheres of the fix group by penalty contact:
+     overlap    delta = R_i - d_i,  d_i = signed distance from the sphere's
+                centre to the solid (exact, ProjectileShape::closest)
+     normal     F_n = max(0, k delta - gamma v_n),  gamma = 2 beta sqrt(k m_i)
+     friction   |F_t| = mu F_n (Coulomb sliding, regularised below vslip)
+   The body moves along its axis (1 dof) or as a free rigid body (6 dof,
+   Richardson quaternion update as in fix rigid); forces and torques are
+   summed over ranks every step so every rank holds the same state.
+------------------------------------------------------------------------- */
+
+#include "fix_projectile.h"
+
+#include "mohr_common.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "math_const.h"
+#include "math_extra.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "timer.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using MathConst::MY_PI;
+
+static constexpr double G0 = 9.80665;    // standard gravity [m/s^2]
+static constexpr int NVECTOR = 17;
+static constexpr int NRESTART = 17;
+
+/* ---------------------------------------------------------------------- */
+
+FixProjectile::FixProjectile(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), mass(0.0), dof(1), fcontact{0, 0, 0}, tcontact{0, 0, 0}, faxial(0.0),
+    ncontact(0), kn_user(0.0), beta(0.0), mu_fric(0.0), vslip(1e-3), gravity_flag(0),
+    gvec{0, 0, 0}, maxdepth(0.0), plane_flag(0), plane_ref(TIP), crossed(0), plane_depth(0.0),
+    vresidual(0.0), stop_rest(0), stop_rebound(0), stop_depth_flag(0), stopped(0), touched(0),
+    stop_vmin(0.0), stop_depth(0.0), grid_inv(0.0), grid_nlocal(-1), rmax_local(0.0),
+    grid_built(false), pair_kn(nullptr), pair_mode(nullptr)
+{
+  if (narg < 4) error->all(FLERR, "Illegal fix projectile command: missing keywords");
+
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = NVECTOR;
+  global_freq = 1;
+  extscalar = 0;
+  extvector = 0;
+  restart_global = 1;
+  dynamic_group_allow = 0;
+  nevery = 1;
+
+  enum { NONE, OGIVE, CONE_ANGLE, CONE_LENGTH, FLAT, HEMI } nose = NONE;
+  double crh = 0.0, cone_val = 0.0, caliber = -1.0, length = -1.0;
+  double mass_user = -1.0, density = -1.0, wall = 0.0;
+  bool tip_set = false, surface_set = false, veldir_set = false, omega_set = false;
+  double tip[3] = {0, 0, 0}, dir[3] = {0, 0, -1}, veldir[3] = {0, 0, 0}, om0[3] = {0, 0, 0};
+  double speed = 0.0;
+
+  auto need = [&](int iarg, int n, const char *kw) {
+    if (iarg + n >= narg)
+      error->all(FLERR, "Illegal fix projectile command: keyword {} needs {} value(s)", kw, n);
+  };
+  auto num = [&](int k) { return utils::numeric(FLERR, arg[k], false, lmp); };
+
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string kw = arg[iarg];
+    if (kw == "nose") {
+      need(iarg, 1, "nose");
+      const std::string kind = arg[iarg + 1];
+      if (kind == "ogive") {
+        need(iarg, 2, "nose ogive");
+        nose = OGIVE;
+        crh = num(iarg + 2);
+        iarg += 3;
+      } else if (kind == "cone") {
+        need(iarg, 3, "nose cone");
+        const std::string how = arg[iarg + 2];
+        if (how == "angle")
+          nose = CONE_ANGLE;
+        else if (how == "length")
+          nose = CONE_LENGTH;
+        else
+          error->all(FLERR, "Illegal fix projectile command: nose cone needs 'angle' or 'length', not '{}'", how);
+        cone_val = num(iarg + 3);
+        iarg += 4;
+      } else if (kind == "flat") {
+        nose = FLAT;
+        iarg += 2;
+      } else if (kind == "hemisphere") {
+        nose = HEMI;
+        iarg += 2;
+      } else
+        error->all(FLERR, "Illegal fix projectile command: unknown nose '{}' (ogive, cone, flat, hemisphere)", kind);
+    } else if (kw == "caliber") {
+      need(iarg, 1, "caliber");
+      caliber = num(iarg + 1);
+      iarg += 2;
+    } else if (kw == "length") {
+      need(iarg, 1, "length");
+      length = num(iarg + 1);
+      iarg += 2;
+    } else if (kw == "mass") {
+      need(iarg, 1, "mass");
+      mass_user = num(iarg + 1);
+      if (mass_user <= 0.0) error->all(FLERR, "Illegal fix projectile command: mass {} must be > 0", mass_user);
+      iarg += 2;
+    } else if (kw == "density") {
+      need(iarg, 1, "density");
+      density = num(iarg + 1);
+      if (density <= 0.0) error->all(FLERR, "Illegal fix projectile command: density {} must be > 0", density);
+      iarg += 2;
+    } else if (kw == "wall") {
+      need(iarg, 1, "wall");
+      wall = num(iarg + 1);
+      if (wall <= 0.0) error->all(FLERR, "Illegal fix projectile command: wall thickness {} must be > 0", wall);
+      iarg += 2;
+    } else if (kw == "tip") {
+      need(iarg, 3, "tip");
+      for (int k = 0; k < 3; k++) tip[k] = num(iarg + 1 + k);
+      tip_set = true;
+      iarg += 4;
+    } else if (kw == "dir") {
+      need(iarg, 3, "dir");
+      for (int k = 0; k < 3; k++) dir[k] = num(iarg + 1 + k);
+      iarg += 4;
+    } else if (kw == "veldir") {
+      need(iarg, 3, "veldir");
+      for (int k = 0; k < 3; k++) veldir[k] = num(iarg + 1 + k);
+      veldir_set = true;
+      iarg += 4;
+    } else if (kw == "vel") {
+      need(iarg, 1, "vel");
+      speed = num(iarg + 1);
+      iarg += 2;
+    } else if (kw == "omega") {
+      need(iarg, 3, "omega");
+      for (int k = 0; k < 3; k++) om0[k] = num(iarg + 1 + k);
+      omega_set = true;
+      iarg += 4;
+    } else if (kw == "dof") {
+      need(iarg, 1, "dof");
+      dof = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (dof != 1 && dof != 6) error->all(FLERR, "Illegal fix projectile command: dof {} must be 1 or 6", dof);
+      iarg += 2;
+    } else if (kw == "kn") {
+      need(iarg, 1, "kn");
+      kn_user = num(iarg + 1);
+      if (kn_user <= 0.0) error->all(FLERR, "Illegal fix projectile command: kn {} must be > 0", kn_user);
+      iarg += 2;
+    } else if (kw == "damp") {
+      need(iarg, 1, "damp");
+      beta = num(iarg + 1);
+      if (beta < 0.0 || beta >= 1.0)
+        error->all(FLERR, "Illegal fix projectile command: damping ratio {} must be in [0, 1)", beta);
+      iarg += 2;
+    } else if (kw == "mu") {
+      need(iarg, 1, "mu");
+      mu_fric = num(iarg + 1);
+      if (mu_fric < 0.0) error->all(FLERR, "Illegal fix projectile command: friction mu {} must be >= 0", mu_fric);
+      iarg += 2;
+    } else if (kw == "vslip") {
+      need(iarg, 1, "vslip");
+      vslip = num(iarg + 1);
+      if (vslip <= 0.0) error->all(FLERR, "Illegal fix projectile command: vslip {} must be > 0", vslip);
+      iarg += 2;
+    } else if (kw == "gravity") {
+      need(iarg, 3, "gravity");
+      for (int k = 0; k < 3; k++) gvec[k] = num(iarg + 1 + k);
+      gravity_flag = 1;
+      iarg += 4;
+    } else if (kw == "surface") {
+      need(iarg, 3, "surface");
+      for (int k = 0; k < 3; k++) surface[k] = num(iarg + 1 + k);
+      surface_set = true;
+      iarg += 4;
+    } else if (kw == "plane") {
+      need(iarg, 2, "plane");
+      plane_flag = 1;
+      plane_depth = num(iarg + 1);
+      const std::string ref = arg[iarg + 2];
+      if (ref == "tip")
+        plane_ref = TIP;
+      else if (ref == "com")
+        plane_ref = COM;
+      else if (ref == "tail")
+        plane_ref = TAIL;
+      else
+        error->all(FLERR, "Illegal fix projectile command: plane reference '{}' must be tip, com or tail", ref);
+      iarg += 3;
+    } else if (kw == "stop") {
+      need(iarg, 1, "stop");
+      const std::string how = arg[iarg + 1];
+      if (how == "rest") {
+        need(iarg, 2, "stop rest");
+        stop_rest = 1;
+        stop_vmin = num(iarg + 2);
+        if (stop_vmin <= 0.0) error->all(FLERR, "Illegal fix projectile command: stop rest speed {} must be > 0", stop_vmin);
+        iarg += 3;
+      } else if (how == "rebound") {
+        stop_rebound = 1;
+        iarg += 2;
+      } else if (how == "depth") {
+        need(iarg, 2, "stop depth");
+        stop_depth_flag = 1;
+        stop_depth = num(iarg + 2);
+        iarg += 3;
+      } else
+        error->all(FLERR, "Illegal fix projectile command: stop '{}' must be rest, rebound or depth", how);
+    } else
+      error->all(FLERR, "Illegal fix projectile command: unknown keyword '{}'", kw);
+  }
+
+  // ---- shape
+  if (nose == NONE) error->all(FLERR, "Illegal fix projectile command: nose is required");
+  if (caliber < 0.0) error->all(FLERR, "Illegal fix projectile command: caliber is required");
+  if (length < 0.0) error->all(FLERR, "Illegal fix projectile command: length is required");
+  std::string msg;
+  switch (nose) {
+    case OGIVE: msg = shape.set_ogive(caliber, length, crh); break;
+    case CONE_ANGLE: msg = shape.set_cone(caliber, length, cone_val, 0.0); break;
+    case CONE_LENGTH:
+      if (cone_val <= 0.0) msg = "cone nose length " + std::to_string(cone_val) + " must be > 0";
+      else msg = shape.set_cone(caliber, length, 0.0, cone_val);
+      break;
+    case FLAT: msg = shape.set_flat(caliber, length); break;
+    case HEMI: msg = shape.set_hemisphere(caliber, length); break;
+    default: break;
+  }
+  if (!msg.empty()) error->all(FLERR, "Illegal fix projectile command: {}", msg);
+
+  // ---- mass and inertia: from density (and wall), or the given mass with the
+  //      inertia of a uniform body of that shape scaled to it
+  if (mass_user > 0.0 && density > 0.0)
+    error->all(FLERR, "Illegal fix projectile command: give mass or density, not both");
+  if (mass_user <= 0.0 && density <= 0.0)
+    error->all(FLERR, "Illegal fix projectile command: mass or density is required");
+  if (wall > 0.0 && density <= 0.0)
+    error->all(FLERR, "Illegal fix projectile command: wall needs density (the mass follows from both)");
+  if (wall >= shape.radius())
+    error->all(FLERR, "Illegal fix projectile command: wall thickness {} must be below the radius {}", wall,
+               shape.radius());
+  mprops = shape.mass_properties(density > 0.0 ? density : 1.0, wall);
+  if (mass_user > 0.0) {
+    const double scale = mass_user / mprops.mass;
+    mprops.mass = mass_user;
+    mprops.i_axial *= scale;
+    mprops.i_transverse *= scale;
+  }
+  mass = mprops.mass;
+  inertia[0] = mprops.i_axial;
+  inertia[1] = inertia[2] = mprops.i_transverse;
+
+  // ---- initial state
+  if (!tip_set) error->all(FLERR, "Illegal fix projectile command: tip x y z is required");
+  const double dlen = sqrt(MathExtra::dot3(dir, dir));
+  if (dlen == 0.0) error->all(FLERR, "Illegal fix projectile command: dir has zero length");
+  for (int k = 0; k < 3; k++) axis0[k] = axis[k] = dir[k] / dlen;
+  if (dof == 1 && (veldir_set || omega_set))
+    error->all(FLERR, "Illegal fix projectile command: veldir and omega need dof 6");
+  double vd[3] = {axis0[0], axis0[1], axis0[2]};
+  if (veldir_set) {
+    const double vlen = sqrt(MathExtra::dot3(veldir, veldir));
+    if (vlen == 0.0) error->all(FLERR, "Illegal fix projectile command: veldir has zero length");
+    for (int k = 0; k < 3; k++) vd[k] = veldir[k] / vlen;
+  }
+  for (int k = 0; k < 3; k++) {
+    xcm[k] = tip[k] - mprops.s_com * axis0[k];
+    vcm[k] = speed * vd[k];
+    omega[k] = om0[k];
+  }
+  if (!surface_set)
+    for (int k = 0; k < 3; k++) surface[k] = tip[k];
+
+  // body frame: x along the axis; quaternion from the space-frame axes
+  double ey[3], ez[3], trial[3] = {1.0, 0.0, 0.0};
+  if (fabs(axis0[0]) > 0.9) trial[0] = 0.0, trial[1] = 1.0;
+  MathExtra::cross3(axis0, trial, ey);
+  MathExtra::norm3(ey);
+  MathExtra::cross3(axis0, ey, ez);
+  MathExtra::exyz_to_q(axis0, ey, ez, quat);
+  // angular momentum from omega: L = R I R^T omega
+  double wbody[3], rot[3][3];
+  MathExtra::quat_to_mat(quat, rot);
+  MathExtra::transpose_matvec(rot, omega, wbody);
+  for (int k = 0; k < 3; k++) wbody[k] *= inertia[k];
+  MathExtra::matvec(rot, wbody, angmom);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixProjectile::setmask()
+{
+  return INITIAL_INTEGRATE | POST_FORCE | FINAL_INTEGRATE | END_OF_STEP;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixProjectile::init()
+{
+  if (strcmp(update->unit_style, "si") != 0)
+    error->all(FLERR, "Fix projectile requires units si (outputs are in m, m/s, m/s^2, G, N), not {}",
+               update->unit_style);
+  if (!atom->radius_flag) error->all(FLERR, "Fix projectile requires per-atom radius (atom style sphere or bpm/sphere)");
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix projectile does not support run_style respa");
+  dtv = update->dt;
+  dtf = 0.5 * update->dt;
+
+  pair_kn = nullptr;
+  pair_mode = nullptr;
+  if (kn_user <= 0.0) {
+    int dim = 0;
+    if (force->pair && utils::strmatch(force->pair_style, "^mohr/contact")) {
+      pair_kn = static_cast<double **>(force->pair->extract("kn", dim));
+      pair_mode = static_cast<int **>(force->pair->extract("mode", dim));
+    }
+    if (!pair_kn || !pair_mode)
+      error->all(FLERR,
+                 "Fix projectile: no kn given and pair style {} provides no contact stiffness; give "
+                 "kn or use pair_style mohr/contact",
+                 force->pair ? force->pair_style : "none");
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixProjectile::reset_dt()
+{
+  dtv = update->dt;
+  dtf = 0.5 * update->dt;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixProjectile::setup(int /*vflag*/)
+{
+  grid_built = false;
+  post_force(0);
+  if (dof == 6) MathExtra::mq_to_omega(angmom, quat, inertia, omega);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixProjectile::update_axis()
+{
+  double ey[3], ez[3];
+  MathExtra::q_to_exyz(quat, axis, ey, ez);
+}
+
+/* ----------------------------------------------------------------------
+   tip, centre of mass or tail centre of the body in space
+------------------------------------------------------------------------- */
+
+void FixProjectile::point(int which, double *p) const
+{
+  const double off = (which == TIP) ? mprops.s_com : (which == COM) ? 0.0 : mprops.s_com - shape.length();
+  for (int k = 0; k < 3; k++) p[k] = xcm[k] + off * axis[k];
+}
+
+double FixProjectile::depth_of(const double *p) const
+{
+  return (p[0] - surface[0]) * axis0[0] + (p[1] - surface[1]) * axis0[1] + (p[2] - surface[2]) * axis0[2];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixProjectile::initial_integrate(int /*vflag*/)
+{
+  double ftot[3];
+  for (int k = 0; k < 3; k++) ftot[k] = fcontact[k] + (gravity_flag ? mass * gvec[k] : 0.0);
+  if (dof == 1) {
+    // motion along the fixed axis only
+    double vax = MathExtra::dot3(vcm, axis0) + dtf * MathExtra::dot3(ftot, axis0) / mass;
+    for (int k = 0; k < 3; k++) {
+      vcm[k] = vax * axis0[k];
+      xcm[k] += dtv * vcm[k];
+    }
+  } else {
+    for (int k = 0; k < 3; k++) {
+      vcm[k] += dtf * ftot[k] / mass;
+      xcm[k] += dtv * vcm[k];
+      angmom[k] += dtf * tcontact[k];
+    }
+    MathExtra::richardson(quat, angmom, omega, inertia, 0.5 * dtv);
+    update_axis();
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixProjectile::final_integrate()
+{
+  double ftot[3];
+  for (int k = 0; k < 3; k++) ftot[k] = fcontact[k] + (gravity_flag ? mass * gvec[k] : 0.0);
+  if (dof == 1) {
+    const double vax = MathExtra::dot3(vcm, axis0) + dtf * MathExtra::dot3(ftot, axis0) / mass;
+    for (int k = 0; k < 3; k++) vcm[k] = vax * axis0[k];
+  } else {
+    for (int k = 0; k < 3; k++) {
+      vcm[k] += dtf * ftot[k] / mass;
+      angmom[k] += dtf * tcontact[k];
+    }
+    MathExtra::mq_to_omega(angmom, quat, inertia, omega);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   bin the group's local atoms on a coarse grid (on reneighbor steps: atoms
+   then move less than half the skin until the next rebuild)
+------------------------------------------------------------------------- */
+
+void FixProjectile::build_grid()
+{
+  double **x = atom->x;
+  double *radius = atom->radius;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  int count = 0;
+  rmax_local = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    count++;
+    rmax_local = MAX(rmax_local, radius[i]);
+    for (int k = 0; k < 3; k++) {
+      lo[k] = MIN(lo[k], x[i][k]);
+      hi[k] = MAX(hi[k], x[i][k]);
+    }
+  }
+  grid_nlocal = nlocal;
+  grid_built = true;
+  cell_next.assign(nlocal, -1);
+  if (count == 0) {
+    grid_n[0] = grid_n[1] = grid_n[2] = 0;
+    cell_head.clear();
+    return;
+  }
+  double h = MAX(2.0 * rmax_local + neighbor->skin, 0.5 * shape.radius());
+  const double maxcells = MAX(64.0, 2.0 * count);
+  while (true) {
+    double ncell = 1.0;
+    for (int k = 0; k < 3; k++) ncell *= floor((hi[k] - lo[k]) / h) + 1.0;
+    if (ncell <= maxcells) break;
+    h *= 1.26;
+  }
+  grid_inv = 1.0 / h;
+  int ncell = 1;
+  for (int k = 0; k < 3; k++) {
+    grid_lo[k] = lo[k];
+    grid_n[k] = static_cast<int>((hi[k] - lo[k]) * grid_inv) + 1;
+    ncell *= grid_n[k];
+  }
+  cell_head.assign(ncell, -1);
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    int c[3];
+    for (int k = 0; k < 3; k++) {
+      c[k] = static_cast<int>((x[i][k] - grid_lo[k]) * grid_inv);
+      c[k] = MAX(0, MIN(grid_n[k] - 1, c[k]));
+    }
+    const int idx = (c[2] * grid_n[1] + c[1]) * grid_n[0] + c[0];
+    cell_next[i] = cell_head[idx];
+    cell_head[idx] = i;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixProjectile::post_force(int /*vflag*/)
+{
+  if (!grid_built || neighbor->ago == 0 || atom->nlocal != grid_nlocal) build_grid();
+  contact_forces();
+}
+
+/* ----------------------------------------------------------------------
+   penalty contact of the body with the group's local atoms near it
+------------------------------------------------------------------------- */
+
+void FixProjectile::contact_forces()
+{
+  double local[8] = {0, 0, 0, 0, 0, 0, 0, 0};    // F[3], T[3], axial force, contacts
+
+  if (grid_n[0] > 0) {
+    double **x = atom->x;
+    double **v = atom->v;
+    double **f = atom->f;
+    double **omg = atom->omega;
+    double **torque = atom->torque;
+    double *radius = atom->radius;
+    double *rmass = atom->rmass;
+    double *amass = atom->mass;
+    int *type = atom->type;
+    const bool spin = atom->omega_flag && atom->torque_flag;
+
+    double tip[3], tail[3];
+    point(TIP, tip);
+    point(TAIL, tail);
+    const double margin = shape.radius() + rmax_local + neighbor->skin;
+    int clo[3], chi[3];
+    for (int k = 0; k < 3; k++) {
+      const double blo = MIN(tip[k], tail[k]) - margin, bhi = MAX(tip[k], tail[k]) + margin;
+      clo[k] = MAX(0, MIN(grid_n[k] - 1, static_cast<int>(floor((blo - grid_lo[k]) * grid_inv))));
+      chi[k] = MAX(0, MIN(grid_n[k] - 1, static_cast<int>(floor((bhi - grid_lo[k]) * grid_inv))));
+    }
+
+    for (int cz = clo[2]; cz <= chi[2]; cz++)
+      for (int cy = clo[1]; cy <= chi[1]; cy++)
+        for (int cx = clo[0]; cx <= chi[0]; cx++)
+          for (int i = cell_head[(cz * grid_n[1] + cy) * grid_n[0] + cx]; i >= 0; i = cell_next[i]) {
+            // meridian coordinates of the centre: s behind the tip, rho off the axis
+            double w[3] = {x[i][0] - tip[0], x[i][1] - tip[1], x[i][2] - tip[2]};
+            const double s = -MathExtra::dot3(w, axis);
+            double er[3] = {w[0] + s * axis[0], w[1] + s * axis[1], w[2] + s * axis[2]};
+            const double rho = sqrt(MathExtra::dot3(er, er));
+            const double ri = radius[i];
+            if (s < -ri || s > shape.length() + ri || rho > shape.radius() + ri) continue;
+            if (rho > 0.0) {
+              MathExtra::scale3(1.0 / rho, er);
+            } else {
+              // on the axis: any radial direction
+              double trial[3] = {1.0, 0.0, 0.0};
+              if (fabs(axis[0]) > 0.9) trial[0] = 0.0, trial[1] = 1.0;
+              MathExtra::cross3(axis, trial, er);
+              MathExtra::norm3(er);
+            }
+            const auto cp = shape.closest(s, rho);
+            const double overlap = ri - cp.dist;
+            if (overlap <= 0.0) continue;
+
+            double n[3], xc[3], r[3];
+            for (int k = 0; k < 3; k++) {
+              n[k] = -cp.ns * axis[k] + cp.nrho * er[k];               // outward body normal
+              xc[k] = tip[k] - cp.s * axis[k] + cp.rho * er[k];         // contact point on the body
+              r[k] = xc[k] - xcm[k];
+            }
+            // relative velocity of the sphere's surface point w.r.t. the body at the contact
+            double vb[3], vrel[3];
+            MathExtra::cross3(omega, r, vb);
+            for (int k = 0; k < 3; k++) vrel[k] = v[i][k] - vcm[k] - vb[k];
+            if (spin) {
+              double wr[3], arm[3] = {-ri * n[0], -ri * n[1], -ri * n[2]};
+              MathExtra::cross3(omg[i], arm, wr);
+              for (int k = 0; k < 3; k++) vrel[k] += wr[k];
+            }
+            const double vn = MathExtra::dot3(vrel, n);
+
+            const double mi = rmass ? rmass[i] : amass[type[i]];
+            double k_n = kn_user;
+            if (k_n <= 0.0) {
+              const int t = type[i];
+              k_n = pair_kn[t][t] * (pair_mode[t][t] == MohrCommon::MACRO ? 2.0 * ri : 1.0);
+            }
+            double fn = k_n * overlap;
+            if (beta > 0.0) fn -= 2.0 * beta * sqrt(k_n * mi) * vn;
+            if (fn <= 0.0) continue;
+
+            double fp[3];
+            for (int k = 0; k < 3; k++) fp[k] = fn * n[k];
+            double ft[3] = {0.0, 0.0, 0.0};
+            if (mu_fric > 0.0) {
+              double vt[3];
+              for (int k = 0; k < 3; k++) vt[k] = vrel[k] - vn * n[k];
+              const double vtm = sqrt(MathExtra::dot3(vt, vt));
+              if (vtm > 0.0) {
+                const double fmag = mu_fric * fn * MIN(1.0, vtm / vslip);
+                for (int k = 0; k < 3; k++) {
+                  ft[k] = -fmag * vt[k] / vtm;
+                  fp[k] += ft[k];
+                }
+              }
+            }
+            for (int k = 0; k < 3; k++) f[i][k] += fp[k];
+            if (spin && mu_fric > 0.0) {
+              double tq[3], arm[3] = {-ri * n[0], -ri * n[1], -ri * n[2]};
+              MathExtra::cross3(arm, ft, tq);
+              for (int k = 0; k < 3; k++) torque[i][k] += tq[k];
+            }
+            // equal and opposite on the body
+            double tb[3], fb[3] = {-fp[0], -fp[1], -fp[2]};
+            MathExtra::cross3(r, fb, tb);
+            for (int k = 0; k < 3; k++) {
+              local[k] += fb[k];
+              local[3 + k] += tb[k];
+            }
+            local[6] -= MathExtra::dot3(fb, axis0);
+            local[7] += 1.0;
+          }
+  }
+
+  double all[8];
+  MPI_Allreduce(local, all, 8, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < 3; k++) {
+    fcontact[k] = all[k];
+    tcontact[k] = all[3 + k];
+  }
+  faxial = all[6];
+  ncontact = static_cast<int>(all[7]);
+  if (ncontact > 0) touched = 1;
+}
+
+/* ----------------------------------------------------------------------
+   DOP, residual velocity at the plane, stopping criteria
+------------------------------------------------------------------------- */
+
+void FixProjectile::end_of_step()
+{
+  double p[3];
+  point(TIP, p);
+  maxdepth = MAX(maxdepth, depth_of(p));
+  const double vax = MathExtra::dot3(vcm, axis0);
+
+  if (plane_flag && !crossed) {
+    point(plane_ref, p);
+    if (depth_of(p) >= plane_depth) {
+      crossed = 1;
+      vresidual = vax;
+    }
+  }
+
+  if (stopped) return;
+  std::string why;
+  point(TIP, p);
+  const double speed = sqrt(MathExtra::dot3(vcm, vcm));
+  if (stop_rest && touched && speed < stop_vmin)
+    why = fmt::format("projectile at rest (speed {:.6g} < {:.6g} m/s)", speed, stop_vmin);
+  else if (stop_rebound && touched && vax < 0.0)
+    why = fmt::format("projectile rebounds (axial velocity {:.6g} m/s)", vax);
+  else if (stop_depth_flag && depth_of(p) > stop_depth)
+    why = fmt::format("projectile tip passed depth {:.6g} m", stop_depth);
+  if (!why.empty()) {
+    stopped = 1;
+    if (comm->me == 0)
+      utils::logmesg(lmp, "Fix projectile {}: {} on step {}; ending the run\n", id, why, update->ntimestep);
+    timer->force_timeout();
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixProjectile::post_run()
+{
+  // the stop ends this run only; later runs continue normally
+  if (stopped) {
+    timer->reset_timeout();
+    stopped = 0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   kinetic energy of the body (translation + rotation) [J]
+------------------------------------------------------------------------- */
+
+double FixProjectile::compute_scalar()
+{
+  return 0.5 * mass * MathExtra::dot3(vcm, vcm) + 0.5 * MathExtra::dot3(angmom, omega);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixProjectile::compute_vector(int n)
+{
+  double p[3];
+  switch (n) {
+    case 0: return update->atime + (update->ntimestep - update->atimestep) * update->dt;
+    case 1: case 2: case 3: point(TIP, p); return p[n - 1];
+    case 4: point(TIP, p); return depth_of(p);
+    case 5: return MathExtra::dot3(vcm, axis0);
+    case 6: {
+      double a = MathExtra::dot3(fcontact, axis0) / mass;
+      if (gravity_flag) a += MathExtra::dot3(gvec, axis0);
+      return a;
+    }
+    case 7: return faxial / mass / G0;
+    case 8: return faxial;
+    case 9: return maxdepth;
+    case 10: return vresidual;
+    case 11: return crossed;
+    case 12: point(COM, p); return depth_of(p);
+    case 13: point(TAIL, p); return depth_of(p);
+    case 14: return sqrt(MathExtra::dot3(vcm, vcm));
+    case 15: return ncontact;
+    case 16: {
+      const double sp = sqrt(MathExtra::dot3(vcm, vcm));
+      if (sp == 0.0) return 0.0;
+      double c = MathExtra::dot3(vcm, axis) / sp;
+      c = MAX(-1.0, MIN(1.0, c));
+      return acos(c) * 180.0 / MY_PI;
+    }
+  }
+  return 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixProjectile::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  double list[NRESTART];
+  int n = 0;
+  for (int k = 0; k < 3; k++) list[n++] = xcm[k];
+  for (int k = 0; k < 3; k++) list[n++] = vcm[k];
+  for (int k = 0; k < 4; k++) list[n++] = quat[k];
+  for (int k = 0; k < 3; k++) list[n++] = angmom[k];
+  list[n++] = maxdepth;
+  list[n++] = crossed;
+  list[n++] = vresidual;
+  list[n++] = touched;
+  int size = n * sizeof(double);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), n, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixProjectile::restart(char *buf)
+{
+  auto *list = reinterpret_cast<double *>(buf);
+  int n = 0;
+  for (int k = 0; k < 3; k++) xcm[k] = list[n++];
+  for (int k = 0; k < 3; k++) vcm[k] = list[n++];
+  for (int k = 0; k < 4; k++) quat[k] = list[n++];
+  for (int k = 0; k < 3; k++) angmom[k] = list[n++];
+  maxdepth = list[n++];
+  crossed = static_cast<int>(list[n++]);
+  vresidual = list[n++];
+  touched = static_cast<int>(list[n++]);
+  if (dof == 6) {
+    update_axis();
+    MathExtra::mq_to_omega(angmom, quat, inertia, omega);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *FixProjectile::extract(const char *str, int &dim)
+{
+  dim = 0;
+  if (strcmp(str, "mass") == 0) return &mass;
+  if (strcmp(str, "s_com") == 0) return &mprops.s_com;
+  dim = 1;
+  if (strcmp(str, "xcm") == 0) return xcm;
+  if (strcmp(str, "vcm") == 0) return vcm;
+  if (strcmp(str, "inertia") == 0) return inertia;
+  if (strcmp(str, "fcontact") == 0) return fcontact;
+  return nullptr;
+}
