@@ -24,8 +24,10 @@ endfunction()
 
 runwaydem_style_test(test_bond_mohr test_bond_mohr.cpp)
 add_test(NAME bond_mohr COMMAND test_bond_mohr)
+runwaydem_style_test(test_fix_projectile test_fix_projectile.cpp)
+add_test(NAME fix_projectile COMMAND test_fix_projectile)
 
-set_tests_properties(material bond_mohr PROPERTIES ENVIRONMENT "${RUNWAYDEM_TEST_ENV}" TIMEOUT 300)
+set_tests_properties(material bond_mohr fix_projectile PROPERTIES ENVIRONMENT "${RUNWAYDEM_TEST_ENV}" TIMEOUT 300)
 
 # build-system errors: wrong sha256, missing source, unsupported version
 add_test(NAME build_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_build_errors.sh ${CMAKE_SOURCE_DIR})
@@ -85,3 +87,14 @@ endforeach()
 add_test(NAME energy_conservation
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_energy.sh ${CMAKE_BINARY_DIR}/lmp ${CMAKE_CURRENT_SOURCE_DIR}/decks/energy.in)
 set_tests_properties(energy_conservation PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
+
+# fix projectile on a small bonded block: 1/2/4-rank trajectories, restart mid-penetration
+add_test(NAME projectile_penetration
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_penetration.sh ${CMAKE_BINARY_DIR}/lmp ${CMAKE_CURRENT_SOURCE_DIR}/decks/penetration.in)
+set_tests_properties(projectile_penetration PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
+
+# the projectile example runs and stops at rest
+add_test(NAME deck_projectile_np2
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_deck.sh 2 ${CMAKE_BINARY_DIR}/lmp
+          ${CMAKE_SOURCE_DIR}/examples/projectile/in.projectile ${CMAKE_CURRENT_SOURCE_DIR}/reference/projectile.txt 0.05)
+set_tests_properties(deck_projectile_np2 PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)

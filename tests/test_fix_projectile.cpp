@@ -1,0 +1,142 @@
+// fix projectile against hand values: penalty force k * overlap, momentum
+// conservation in a free collision, restitution from the damping ratio, and
+// bad keywords.
+#include "lammps_fixture.h"
+
+#include <cmath>
+#include <string>
+
+namespace {
+std::string fmtd(double v)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+}    // namespace
+
+class FixProjectileTest : public LAMMPSTest {
+ protected:
+  void box()
+  {
+    commands({"units si", "atom_style sphere", "atom_modify map array", "boundary f f f", "comm_modify vel yes",
+              "region box block -0.5 0.5 -0.5 0.5 -0.5 0.5", "create_box 1 box",
+              "pair_style mohr/contact", "pair_coeff * * micro 1e7 0 0.1"});
+  }
+  double *fix_vec(const char *name)
+  {
+    int dim = 0;
+    return static_cast<double *>(lmp->modify->get_fix_by_id("p")->extract(name, dim));
+  }
+  double out(int i) { return lmp->modify->get_fix_by_id("p")->compute_vector(i); }
+};
+
+TEST_F(FixProjectileTest, PenaltyForceIsStiffnessTimesOverlap)
+{
+  // one sphere (R = 5 mm) on the axis below a flat nose moving down at constant speed
+  // (a very heavy body); after n steps the overlap is V n dt - gap
+  box();
+  commands({"create_atoms 1 single 0 0 -0.01", "set atom 1 diameter 0.01", "set atom 1 density 2000",
+            "fix p all projectile nose flat caliber 0.05 length 0.2 mass 1e12 tip 0 0 0 dir 0 0 -1 "
+            "vel 10 kn 2e6",
+            "timestep 1e-5"});
+  // gap between the face (z = 0) and the sphere top (z = -0.005) is 5 mm; 60 steps move 6 mm
+  command("run 60");
+  const double overlap = 10.0 * 60 * 1e-5 - 0.005;
+  EXPECT_NEAR(lmp->atom->f[local(1)][2], -2e6 * overlap, 1e-6 * 2e6 * overlap);
+  EXPECT_NEAR(lmp->atom->f[local(1)][0], 0.0, 1e-9);
+  EXPECT_NEAR(out(8), 2e6 * overlap, 1e-6 * 2e6 * overlap);    // axial contact force
+  EXPECT_EQ(out(15), 1.0);                                       // contacts
+  // depth of the tip below the surface (default surface: the initial tip)
+  EXPECT_NEAR(out(4), 10.0 * 60 * 1e-5, 1e-12);
+}
+
+TEST_F(FixProjectileTest, MomentumConservedInFreeCollision)
+{
+  // an ogive of 1 kg at 20 m/s hits a free 0.5 kg sphere head-on (off-axis slightly,
+  // so the contact is on the nose curve), all along z; total momentum is conserved
+  box();
+  commands({"create_atoms 1 single 0.003 0 -0.03", "set atom 1 diameter 0.02",
+            "set atom 1 mass 0.5", "fix nve all nve/sphere",
+            "fix p all projectile nose ogive 2.0 caliber 0.03 length 0.15 mass 1.0 tip 0 0 0 "
+            "dir 0 0 -1 vel 20 kn 1e6 damp 0.2",
+            "timestep 1e-6"});
+  const double p0 = 1.0 * (-20.0);
+  command("run 1000");
+  EXPECT_EQ(out(15), 0.0) << "in contact before the collision";
+  command("run 3000");
+  EXPECT_GT(out(9), 0.02);
+  // axial momentum (1 dof: the lateral reaction is taken by the axial constraint)
+  const double pz = 0.5 * lmp->atom->v[local(1)][2] + 1.0 * fix_vec("vcm")[2];
+  EXPECT_NEAR(pz, p0, 1e-10 * std::fabs(p0));
+  // momentum was transferred: the sphere now moves down at several m/s
+  EXPECT_LT(lmp->atom->v[local(1)][2], -5.0);
+}
+
+TEST_F(FixProjectileTest, ReboundRestitutionFromDamping)
+{
+  // flat face hits a fixed wall of 9 spheres at once: body M, N contacts of
+  // stiffness k and dashpot 2 beta sqrt(k m): damping ratio zeta = beta sqrt(N m / M).
+  // The contact ends when the force k x + c x' reaches zero (it never pulls), at
+  // omega_d t* = pi - atan(2 zeta sqrt(1 - zeta^2) / (1 - 2 zeta^2)); the
+  // restitution is the overlap rate there: e = exp(-zeta omega t*) |cos - zeta/sqrt(1-zeta^2) sin|
+  // (above the textbook exp(-pi zeta / sqrt(1 - zeta^2)), which lets the dashpot pull)
+  box();
+  for (int ix = -1; ix <= 1; ix++)
+    for (int iy = -1; iy <= 1; iy++)
+      command("create_atoms 1 single " + fmtd(0.03 * ix) + " " + fmtd(0.03 * iy) + " -0.02");
+  const double m = 0.2, M = 2.0, k = 1e6, beta = 0.3;
+  commands({"set type 1 diameter 0.02", "set type 1 mass " + fmtd(m),
+            "fix p all projectile nose flat caliber 0.12 length 0.1 mass " + fmtd(M) +
+                " tip 0 0 -0.009 dir 0 0 -1 vel 1.0 kn " + fmtd(k) + " damp " + fmtd(beta),
+            "timestep 1e-6"});
+  command("run 20000");
+  const double zeta = beta * std::sqrt(9 * m / M);
+  const double sq = std::sqrt(1 - zeta * zeta);
+  const double wdt = M_PI - std::atan(2 * zeta * sq / (1 - 2 * zeta * zeta));
+  const double e = std::exp(-zeta * wdt / sq) * std::fabs(std::cos(wdt) - zeta / sq * std::sin(wdt));
+  const double e_textbook = std::exp(-M_PI * zeta / sq);
+  ASSERT_GT(e, e_textbook);
+  ASSERT_EQ(out(15), 0.0) << "still in contact";
+  const double vz = fix_vec("vcm")[2];
+  EXPECT_GT(vz, 0.0) << "did not rebound";
+  EXPECT_NEAR(vz / 1.0, e, 0.005 * e) << "zeta = " << zeta;
+}
+
+TEST_F(FixProjectileTest, BadKeywords)
+{
+  box();
+  const std::string base = "fix p all projectile caliber 0.076 length 0.48 tip 0 0 0 ";
+  TEST_FAILURE("mass -1 must be > 0", command(base + "nose ogive 3 mass -1"));
+  TEST_FAILURE("CRH 0.3 must be >= 0.5", command(base + "nose ogive 0.3 mass 10"));
+  TEST_FAILURE("longer than the body length 0.05",
+               command("fix p all projectile caliber 0.076 length 0.05 tip 0 0 0 nose ogive 3 mass 10"));
+  TEST_FAILURE("dir has zero length", command(base + "nose ogive 3 mass 10 dir 0 0 0"));
+  TEST_FAILURE("unknown nose 'round'", command(base + "nose round mass 10"));
+  TEST_FAILURE("unknown keyword 'speed'", command(base + "nose flat mass 10 speed 3"));
+  TEST_FAILURE("mass or density is required", command(base + "nose flat"));
+  TEST_FAILURE("give mass or density, not both", command(base + "nose flat mass 1 density 7850"));
+  TEST_FAILURE("caliber is required", command("fix p all projectile length 0.48 tip 0 0 0 nose flat mass 1"));
+  TEST_FAILURE("tip x y z is required", command("fix p all projectile caliber 0.076 length 0.48 nose flat mass 1"));
+  TEST_FAILURE("wall thickness 0.05 must be below the radius", command(base + "nose flat density 7850 wall 0.05"));
+  TEST_FAILURE("dof 3 must be 1 or 6", command(base + "nose flat mass 1 dof 3"));
+  TEST_FAILURE("veldir and omega need dof 6", command(base + "nose flat mass 1 veldir 1 0 -1"));
+  TEST_FAILURE("damping ratio 1.5 must be in", command(base + "nose flat mass 1 damp 1.5"));
+  TEST_FAILURE("half-angle 95", command(base + "nose cone angle 95 mass 1"));
+  TEST_FAILURE("keyword tip needs 3 value", command("fix p all projectile nose flat caliber 0.1 length 0.2 mass 1 tip 0 0"));
+  TEST_FAILURE("stop 'never' must be rest, rebound or depth", command(base + "nose flat mass 1 stop never"));
+  TEST_FAILURE("plane reference 'nose' must be tip, com or tail", command(base + "nose flat mass 1 plane 0.3 nose"));
+}
+
+TEST_F(FixProjectileTest, InitChecks)
+{
+  commands({"units metal", "atom_style sphere", "boundary f f f", "region box block -1 1 -1 1 -1 1",
+            "create_box 1 box", "create_atoms 1 single 0 0 -0.5", "pair_style zero 1.0", "pair_coeff * *",
+            "fix p all projectile nose flat caliber 0.1 length 0.2 mass 1 tip 0 0 0 kn 1e5"});
+  TEST_FAILURE("requires units si", command("run 0"));
+  command("clear");
+  commands({"units si", "atom_style sphere", "boundary f f f", "region box block -1 1 -1 1 -1 1",
+            "create_box 1 box", "create_atoms 1 single 0 0 -0.5", "pair_style zero 1.0", "pair_coeff * *",
+            "fix p all projectile nose flat caliber 0.1 length 0.2 mass 1 tip 0 0 0"});
+  TEST_FAILURE("no kn given and pair style zero", command("run 0"));
+}
