@@ -757,5 +757,8 @@ void *FixProjectile::extract(const char *str, int &dim)
   if (strcmp(str, "vcm") == 0) return vcm;
   if (strcmp(str, "inertia") == 0) return inertia;
   if (strcmp(str, "fcontact") == 0) return fcontact;
+  if (strcmp(str, "angmom") == 0) return angmom;
+  if (strcmp(str, "omega") == 0) return omega;
+  if (strcmp(str, "axis") == 0) return axis;
   return nullptr;
 }

@@ -140,3 +140,87 @@ TEST_F(FixProjectileTest, InitChecks)
             "fix p all projectile nose flat caliber 0.1 length 0.2 mass 1 tip 0 0 0"});
   TEST_FAILURE("no kn given and pair style zero", command("run 0"));
 }
+
+TEST_F(FixProjectileTest, SixDofFreeRotationAboutTransverseAxis)
+{
+  // no contacts: an axisymmetric body spinning about a transverse principal axis
+  // keeps omega, and its axis turns by omega t
+  box();
+  commands({"create_atoms 1 single 0.4 0.4 0.4", "set atom 1 diameter 0.01", "set atom 1 density 2000",
+            "fix p all projectile nose ogive 3 caliber 0.076 length 0.48 mass 10 tip 0 0 0 dir 0 0 -1 "
+            "kn 1e6 dof 6 omega 0 50 0",
+            "timestep 1e-5"});
+  command("run 1000");    // t = 0.01 s, angle 0.5 rad about +y
+  const double *ax = fix_vec("axis");
+  // initial axis (0,0,-1) rotated by 0.5 rad about y: (-sin 0.5, 0, -cos 0.5)
+  EXPECT_NEAR(ax[0], -std::sin(0.5), 1e-6);
+  EXPECT_NEAR(ax[1], 0.0, 1e-12);
+  EXPECT_NEAR(ax[2], -std::cos(0.5), 1e-6);
+  EXPECT_NEAR(fix_vec("omega")[1], 50.0, 1e-9);
+}
+
+TEST_F(FixProjectileTest, SixDofObliqueCollisionConservesMomenta)
+{
+  // a yawed body (axis tilted, velocity straight down) hits a free sphere off-axis:
+  // linear momentum and angular momentum about the origin are conserved
+  box();
+  commands({"create_atoms 1 single 0.012 0.004 -0.04", "set atom 1 diameter 0.02", "set atom 1 mass 0.3",
+            "fix nve all nve/sphere",
+            "fix p all projectile nose ogive 2 caliber 0.03 length 0.15 mass 1.0 tip 0 0 0 "
+            "dir 0.2 0 -1 veldir 0 0 -1 vel 20 kn 1e6 dof 6",
+            "timestep 1e-6"});
+  double mass = 1.0, m = 0.3;
+  auto momenta = [&](double p[3], double l[3]) {
+    const double *x = fix_vec("xcm"), *v = fix_vec("vcm"), *L = fix_vec("angmom");
+    const int i = local(1);
+    const double *xs = lmp->atom->x[i], *vs = lmp->atom->v[i];
+    for (int k = 0; k < 3; k++) p[k] = mass * v[k] + m * vs[k];
+    // L = L_spin + M x x v + m xs x vs (the sphere gets no torque without friction)
+    l[0] = L[0] + mass * (x[1] * v[2] - x[2] * v[1]) + m * (xs[1] * vs[2] - xs[2] * vs[1]);
+    l[1] = L[1] + mass * (x[2] * v[0] - x[0] * v[2]) + m * (xs[2] * vs[0] - xs[0] * vs[2]);
+    l[2] = L[2] + mass * (x[0] * v[1] - x[1] * v[0]) + m * (xs[0] * vs[1] - xs[1] * vs[0]);
+  };
+  command("run 0");
+  double p0[3], l0[3], p1[3], l1[3];
+  momenta(p0, l0);
+  command("run 5000");
+  momenta(p1, l1);
+  ASSERT_GT(std::fabs(lmp->atom->v[local(1)][2]), 1.0) << "no collision";
+  ASSERT_GT(std::fabs(fix_vec("angmom")[1]), 1e-4) << "no torque on the body";
+  const double pscale = 20.0 * mass, lscale = std::fabs(l0[1]) + 1e-3;
+  for (int k = 0; k < 3; k++) {
+    EXPECT_NEAR(p1[k], p0[k], 1e-10 * pscale) << "linear momentum " << k;
+    EXPECT_NEAR(l1[k], l0[k], 1e-9 * lscale) << "angular momentum " << k;
+  }
+}
+
+TEST_F(FixProjectileTest, GravityPlaneCrossingAndStopDepth)
+{
+  // free flight under gravity: v = v0 + g t; the residual velocity is recorded when
+  // the centre of mass crosses the plane at depth 0.1 m; the run stops past depth 0.2 m
+  box();
+  commands({"create_atoms 1 single 0.4 0.4 0.4", "set atom 1 diameter 0.01", "set atom 1 density 2000",
+            "fix p all projectile nose cone angle 20 caliber 0.02 length 0.1 mass 1 tip 0 0 0.3 "
+            "dir 0 0 -1 vel 10 kn 1e6 gravity 0 0 -9.81 surface 0 0 0.3 plane 0.1 com stop depth 0.2",
+            "timestep 1e-5"});
+  command("run 500");    // t = 5 ms
+  EXPECT_NEAR(out(5), 10.0 + 9.81 * 0.005, 1e-9);
+  EXPECT_NEAR(out(6), 9.81, 1e-9);    // acceleration along the axis
+  EXPECT_EQ(out(11), 0.0);
+  command("run 100000");
+  // stopped shortly after the tip passed 0.2 m: t = (-10 + sqrt(100 + 2 g 0.2)) / g
+  const double t_stop = (-10.0 + std::sqrt(100.0 + 2 * 9.81 * 0.2)) / 9.81;
+  EXPECT_NEAR(lmp->update->ntimestep * 1e-5, t_stop, 2e-5);
+  EXPECT_GT(out(4), 0.2);
+  // the centre of mass (s_com behind the tip) crossed depth 0.1 when the tip was at 0.1 + s_com
+  int dim = 0;
+  const double s_com = *static_cast<double *>(lmp->modify->get_fix_by_id("p")->extract("s_com", dim));
+  const double tcross = (-10.0 + std::sqrt(100.0 + 2 * 9.81 * (0.1 + s_com))) / 9.81;
+  EXPECT_EQ(out(11), 1.0);
+  EXPECT_NEAR(out(10), 10.0 + 9.81 * tcross, 9.81 * 2e-5);
+  // a later run is not stopped
+  const auto stopped_at = lmp->update->ntimestep;
+  command("unfix p");
+  command("run 10");
+  EXPECT_EQ(lmp->update->ntimestep, stopped_at + 10);
+}
