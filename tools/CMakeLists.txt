@@ -1,4 +1,14 @@
 find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)
+
+# post-processing library: tables, collector, network, LM, GA, surrogate, critical velocity
+add_library(runwaydem_post STATIC
+  lib/table.cpp lib/mlp.cpp lib/ga.cpp)
+target_include_directories(runwaydem_post PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
+target_link_libraries(runwaydem_post PUBLIC runwaydem_core Eigen3::Eigen nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_compile_options(runwaydem_post PRIVATE -Wall -Wextra)
+
 
 # dem-params: macro -> micro conversion (the same function bond_coeff uses)
 add_executable(dem-params dem_params.cpp)

@@ -1,0 +1,115 @@
+#include "table.h"
+
+#include <cerrno>
+#include <cstring>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace runwaydem::post {
+
+namespace {
+std::vector<std::string> split(const std::string &line)
+{
+  std::vector<std::string> out;
+  std::string cur;
+  std::istringstream is(line);
+  while (std::getline(is, cur, ',')) {
+    const auto b = cur.find_first_not_of(" \t\r");
+    const auto e = cur.find_last_not_of(" \t\r");
+    out.push_back(b == std::string::npos ? std::string() : cur.substr(b, e - b + 1));
+  }
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+}    // namespace
+
+int Table::column(const std::string &name) const
+{
+  for (size_t i = 0; i < header.size(); i++)
+    if (header[i] == name) return static_cast<int>(i);
+  std::string have;
+  for (const auto &h : header) have += (have.empty() ? "" : ", ") + h;
+  throw InputError(source + ": no column '" + name + "' (columns: " + have + ")");
+}
+
+std::vector<double> Table::values(const std::string &name) const
+{
+  const int c = column(name);
+  std::vector<double> v;
+  v.reserve(rows.size());
+  for (const auto &r : rows) v.push_back(r[c]);
+  return v;
+}
+
+Table read_csv(const std::string &path)
+{
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open (" + std::string(std::strerror(errno)) + ")");
+  Table t;
+  t.source = path;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    lineno++;
+    if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    auto f = split(line);
+    if (t.header.empty()) {
+      t.header = f;
+      continue;
+    }
+    if (f.size() != t.header.size())
+      throw InputError(path + ":" + std::to_string(lineno) + ": " + std::to_string(f.size()) +
+                       " fields, the header has " + std::to_string(t.header.size()));
+    std::vector<double> row;
+    for (size_t k = 0; k < f.size(); k++) {
+      char *end = nullptr;
+      errno = 0;
+      const double v = std::strtod(f[k].c_str(), &end);
+      if (f[k].empty() || *end != '\0' || errno == ERANGE)
+        throw InputError(path + ":" + std::to_string(lineno) + ": field '" + t.header[k] + "' = '" + f[k] +
+                         "' is not a number");
+      row.push_back(v);
+    }
+    t.rows.push_back(std::move(row));
+  }
+  if (t.header.empty()) throw InputError(path + ": empty file (no header line)");
+  if (t.rows.empty()) throw InputError(path + ": no data rows");
+  return t;
+}
+
+void write_text_atomic(const std::string &path, const std::string &text, bool force)
+{
+  struct stat st;
+  if (!force && ::stat(path.c_str(), &st) == 0)
+    throw InputError(path + ": exists; not overwritten (use --force)");
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp);
+    if (!out) throw InputError(tmp + ": cannot write (" + std::string(std::strerror(errno)) + ")");
+    out << text;
+    out.flush();
+    if (!out) throw InputError(tmp + ": write failed");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError(path + ": cannot rename temporary file (" + std::string(std::strerror(errno)) + ")");
+  }
+}
+
+std::string to_csv(const Table &t, int precision)
+{
+  std::ostringstream os;
+  os.precision(precision);
+  for (size_t k = 0; k < t.header.size(); k++) os << (k ? "," : "") << t.header[k];
+  os << "\n";
+  for (const auto &r : t.rows) {
+    for (size_t k = 0; k < r.size(); k++) os << (k ? "," : "") << r[k];
+    os << "\n";
+  }
+  return os.str();
+}
+
+}    // namespace runwaydem::post
