@@ -80,6 +80,7 @@ struct Residuals : Eigen::DenseFunctor<double> {
 
 std::string LMResult::status_text() const
 {
+  if (goal_met) return "goal reached";
   switch (status) {
     case Eigen::LevenbergMarquardtSpace::Running: return "running (epoch limit reached)";
     case Eigen::LevenbergMarquardtSpace::ImproperInputParameters: return "improper input parameters";

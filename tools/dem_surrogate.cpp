@@ -1,0 +1,502 @@
+// dem-surrogate: the GA-initialised 3-5-1 neural-network surrogate of DOP
+// (train / predict / cv / seeds) and the critical striking velocity search
+// (critical).  A thin CLI over tools/lib (doc/dem_surrogate.md).
+
+#include "critical.h"
+#include "plot.h"
+#include "projectile_geometry.h"
+#include "surrogate.h"
+#include "table.h"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+using namespace runwaydem::post;
+
+namespace {
+
+struct Common {
+  std::string data;
+  std::string inputs = "mass_kg,slab_thickness_m,striking_velocity_m_s";
+  std::string output = "dop_m";
+  unsigned seed = 1;
+  int ensemble = 1;
+  double goal = 0.005;
+  int epochs = 1000;
+  int population = 100;
+  int generations = 500;
+  bool no_ga = false;
+  bool quiet = false;
+  bool force = false;
+};
+
+std::vector<std::string> split_names(const std::string &s)
+{
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(item);
+  return out;
+}
+
+void add_common(CLI::App *app, Common &c, bool need_data = true)
+{
+  auto *d = app->add_option("--data", c.data, "CSV data set (header with column names)")->check(CLI::ExistingFile);
+  if (need_data) d->required();
+  app->add_option("--inputs", c.inputs, "comma-separated input columns")->capture_default_str();
+  app->add_option("--output", c.output, "output column")->capture_default_str();
+  app->add_option("--seed", c.seed, "random seed (split, GA)")->capture_default_str();
+  app->add_option("--ensemble", c.ensemble, "networks per model (mean +- spread)")->check(CLI::PositiveNumber)->capture_default_str();
+  app->add_option("--goal", c.goal, "LM goal on the normalised MSE")->check(CLI::NonNegativeNumber)->capture_default_str();
+  app->add_option("--epochs", c.epochs, "LM epochs at most")->check(CLI::PositiveNumber)->capture_default_str();
+  app->add_option("--population", c.population, "GA population")->check(CLI::Range(2, 100000))->capture_default_str();
+  app->add_option("--generations", c.generations, "GA generations")->check(CLI::PositiveNumber)->capture_default_str();
+  app->add_flag("--no-ga", c.no_ga, "random initial weights instead of the GA");
+  app->add_flag("--quiet", c.quiet, "no progress messages");
+  app->add_flag("--force", c.force, "overwrite existing output files");
+}
+
+TrainOptions options(const Common &c)
+{
+  TrainOptions o;
+  o.seed = c.seed;
+  o.ensemble = c.ensemble;
+  o.goal = c.goal;
+  o.max_epochs = c.epochs;
+  o.ga.population = c.population;
+  o.ga.generations = c.generations;
+  o.use_ga = !c.no_ga;
+  return o;
+}
+
+struct Data {
+  std::vector<std::vector<double>> X;
+  std::vector<double> y;
+  std::vector<std::string> inputs;
+};
+
+Data load(const Common &c)
+{
+  const Table t = read_csv(c.data);
+  Data d;
+  d.inputs = split_names(c.inputs);
+  if (d.inputs.empty()) throw InputError("--inputs: no column names");
+  std::vector<int> cols;
+  for (const auto &n : d.inputs) cols.push_back(t.column(n));
+  const int yc = t.column(c.output);
+  for (const auto &r : t.rows) {
+    std::vector<double> x;
+    for (int k : cols) x.push_back(r[k]);
+    d.X.push_back(x);
+    d.y.push_back(r[yc]);
+  }
+  return d;
+}
+
+std::function<void(const std::string &)> progress(const Common &c)
+{
+  if (c.quiet) return nullptr;
+  return [](const std::string &s) { std::cerr << "  " << s << "\n"; };
+}
+
+void print_metrics(const char *name, const Metrics &m)
+{
+  std::printf("%-9s n=%-3d RMSE %.4f m  R^2 %.4f  MAE %.4f m\n", name, m.n, m.rmse, m.r2, m.mae);
+}
+
+// ------------------------------------------------------------------ train
+int cmd_train(const Common &c, const std::string &model_path, const std::string &pred_csv,
+              const std::string &png, double fraction)
+{
+  const Data d = load(c);
+  const Split s = random_split(static_cast<int>(d.X.size()), fraction, c.seed);
+  std::vector<std::vector<double>> Xt;
+  std::vector<double> yt;
+  for (int k : s.train) {
+    Xt.push_back(d.X[k]);
+    yt.push_back(d.y[k]);
+  }
+  if (!c.quiet)
+    std::cerr << "dem-surrogate: training on " << s.train.size() << " rows, testing on " << s.test.size()
+              << " (seed " << c.seed << ")\n";
+  const Model m = train(Xt, yt, d.inputs, c.output, options(c), progress(c));
+
+  std::vector<double> ptr, atr, pte, ate;
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "row,set";
+  for (const auto &n : d.inputs) csv << "," << n;
+  csv << "," << c.output << ",predicted,spread\n";
+  std::vector<bool> is_test(d.X.size(), false);
+  for (int k : s.test) is_test[k] = true;
+  for (size_t k = 0; k < d.X.size(); k++) {
+    double spread = 0.0;
+    const double p = m.predict(d.X[k], &spread);
+    (is_test[k] ? pte : ptr).push_back(p);
+    (is_test[k] ? ate : atr).push_back(d.y[k]);
+    csv << k << "," << (is_test[k] ? "test" : "train");
+    for (double v : d.X[k]) csv << "," << v;
+    csv << "," << d.y[k] << "," << p << "," << spread << "\n";
+  }
+  const Metrics mtr = metrics(ptr, atr), mte = metrics(pte, ate);
+  print_metrics("training", mtr);
+  if (mte.n > 0) print_metrics("testing", mte);
+
+  auto j = m.to_json();
+  j["split"] = {{"seed", c.seed}, {"train_fraction", fraction}, {"train_rows", s.train}, {"test_rows", s.test}};
+  j["metrics"] = {{"training", {{"rmse_m", mtr.rmse}, {"r2", mtr.r2}, {"mae_m", mtr.mae}}},
+                  {"testing", {{"rmse_m", mte.rmse}, {"r2", mte.r2}, {"mae_m", mte.mae}}}};
+  write_text_atomic(model_path, j.dump(2) + "\n", c.force);
+  std::printf("model written to %s\n", model_path.c_str());
+  if (!pred_csv.empty()) write_text_atomic(pred_csv, csv.str(), c.force);
+  if (!png.empty()) {
+    const std::string dat = png + ".dat";
+    write_text_atomic(dat, csv.str(), true);
+    const int yc = 2 + static_cast<int>(d.inputs.size()) + 1;
+    std::ostringstream gp;
+    gp << "set datafile separator ','\nset key top left\nset grid\n"
+       << "set xlabel 'DEM " << c.output << " [m]'\nset ylabel 'surrogate " << c.output << " [m]'\n"
+       << "set title 'GABP surrogate: training R^2 = " << mtr.r2 << ", testing R^2 = " << mte.r2 << "'\n"
+       << "plot x title 'y = x' lc rgb 'gray', '" << dat << "' every ::1 using (strcol(2) eq 'train' ? $" << yc
+       << " : 1/0):" << yc + 1 << " title 'training' pt 7 ps 1.2, '" << dat
+       << "' every ::1 using (strcol(2) eq 'test' ? $" << yc << " : 1/0):" << yc + 1
+       << " title 'testing' pt 5 ps 1.2\n";
+    gnuplot(gp.str(), png);
+  }
+  return 0;
+}
+
+// ------------------------------------------------------------------ predict
+int cmd_predict(const std::string &model_path, const std::vector<double> &x, const std::string &data,
+                bool force, const std::string &out)
+{
+  std::ifstream in(model_path);
+  if (!in) throw InputError(model_path + ": cannot open");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception &e) {
+    throw InputError(model_path + ": not JSON: " + e.what());
+  }
+  const Model m = Model::from_json(j, model_path);
+  if (!data.empty()) {
+    const Table t = read_csv(data);
+    std::vector<int> cols;
+    for (const auto &n : m.inputs) cols.push_back(t.column(n));
+    std::ostringstream os;
+    os.precision(10);
+    for (const auto &n : m.inputs) os << n << ",";
+    os << m.output << "_predicted," << m.output << "_spread\n";
+    for (const auto &r : t.rows) {
+      std::vector<double> xx;
+      for (int k : cols) xx.push_back(r[k]);
+      double sp = 0.0;
+      const double p = m.predict(xx, &sp);
+      for (double v : xx) os << v << ",";
+      os << p << "," << sp << "\n";
+    }
+    if (out.empty())
+      std::cout << os.str();
+    else
+      write_text_atomic(out, os.str(), force);
+    return 0;
+  }
+  if (x.size() != m.inputs.size()) {
+    std::string names;
+    for (const auto &n : m.inputs) names += " " + n;
+    throw InputError("--x needs " + std::to_string(m.inputs.size()) + " values (" + names.substr(1) + "), got " +
+                     std::to_string(x.size()));
+  }
+  double sp = 0.0;
+  const double p = m.predict(x, &sp);
+  std::printf("%s = %.6g +- %.3g (%zu members)\n", m.output.c_str(), p, sp, m.members.size());
+  return 0;
+}
+
+// ------------------------------------------------------------------ cv
+int cmd_cv(const Common &c, int folds, int repeats, const std::string &json_out)
+{
+  const Data d = load(c);
+  if (!c.quiet)
+    std::cerr << "dem-surrogate: " << repeats << " x " << folds << "-fold cross-validation, ensemble of "
+              << c.ensemble << "\n";
+  const CVResult cv = cross_validate(d.X, d.y, options(c), folds, repeats, progress(c));
+  for (size_t r = 0; r < cv.per_repeat.size(); r++) {
+    std::printf("repeat %zu: ", r + 1);
+    print_metrics("pooled", cv.per_repeat[r]);
+  }
+  print_metrics("all", cv.pooled);
+  if (!json_out.empty()) {
+    nlohmann::json j;
+    j["folds"] = folds;
+    j["repeats"] = repeats;
+    j["ensemble"] = c.ensemble;
+    j["goal"] = c.goal;
+    j["seed"] = c.seed;
+    for (const auto &m : cv.per_repeat) j["per_repeat"].push_back({{"rmse_m", m.rmse}, {"r2", m.r2}, {"mae_m", m.mae}});
+    j["pooled"] = {{"rmse_m", cv.pooled.rmse}, {"r2", cv.pooled.r2}, {"mae_m", cv.pooled.mae}, {"n", cv.pooled.n}};
+    write_text_atomic(json_out, j.dump(2) + "\n", c.force);
+  }
+  return 0;
+}
+
+// ------------------------------------------------------------------ seeds
+int cmd_seeds(const Common &c, int nseeds, double fraction, const std::string &csv_out)
+{
+  const Data d = load(c);
+  std::ostringstream os;
+  os << "seed,train_rmse_m,train_r2,test_rmse_m,test_r2,test_perforating_rows\n";
+  std::vector<double> tr_rmse, tr_r2, te_rmse, te_r2;
+  for (int s = 0; s < nseeds; s++) {
+    Common cc = c;
+    cc.seed = c.seed + s;
+    const Split sp = random_split(static_cast<int>(d.X.size()), fraction, cc.seed);
+    std::vector<std::vector<double>> Xt;
+    std::vector<double> yt;
+    for (int k : sp.train) {
+      Xt.push_back(d.X[k]);
+      yt.push_back(d.y[k]);
+    }
+    const Model m = train(Xt, yt, d.inputs, c.output, options(cc));
+    std::vector<double> p1, a1, p2, a2;
+    int perf = 0;
+    for (int k : sp.train) p1.push_back(m.predict(d.X[k])), a1.push_back(d.y[k]);
+    for (int k : sp.test) {
+      p2.push_back(m.predict(d.X[k]));
+      a2.push_back(d.y[k]);
+      if (d.y[k] > 1.0) perf++;
+    }
+    const Metrics mt = metrics(p1, a1), me = metrics(p2, a2);
+    tr_rmse.push_back(mt.rmse), tr_r2.push_back(mt.r2), te_rmse.push_back(me.rmse), te_r2.push_back(me.r2);
+    os << cc.seed << "," << mt.rmse << "," << mt.r2 << "," << me.rmse << "," << me.r2 << "," << perf << "\n";
+    if (!c.quiet)
+      std::cerr << "  seed " << cc.seed << ": train R^2 " << mt.r2 << ", test R^2 " << me.r2 << " (" << perf
+                << " perforating test rows)\n";
+  }
+  auto med = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  };
+  auto range = [](const std::vector<double> &v) {
+    return std::make_pair(*std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()));
+  };
+  std::printf("over %d seeds (median [min, max]):\n", nseeds);
+  std::printf("  training RMSE %.4f [%.4f, %.4f] m, R^2 %.4f [%.4f, %.4f]\n", med(tr_rmse), range(tr_rmse).first,
+              range(tr_rmse).second, med(tr_r2), range(tr_r2).first, range(tr_r2).second);
+  std::printf("  testing  RMSE %.4f [%.4f, %.4f] m, R^2 %.4f [%.4f, %.4f]\n", med(te_rmse), range(te_rmse).first,
+              range(te_rmse).second, med(te_r2), range(te_r2).first, range(te_r2).second);
+  if (!csv_out.empty()) write_text_atomic(csv_out, os.str(), c.force);
+  return 0;
+}
+
+// ------------------------------------------------------------------ critical
+int cmd_critical(const std::string &model_path, const std::vector<double> &masses,
+                 const std::vector<double> &slabs, const std::string &crit, double vmin, double vmax,
+                 double caliber, double length, double crh, unsigned seed, const std::string &csv_out,
+                 const std::string &png_prefix, bool force)
+{
+  std::ifstream in(model_path);
+  if (!in) throw InputError(model_path + ": cannot open");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception &e) {
+    throw InputError(model_path + ": not JSON: " + e.what());
+  }
+  const Model m = Model::from_json(j, model_path);
+  // which model input is which
+  auto find = [&](const std::string &key) {
+    for (size_t k = 0; k < m.inputs.size(); k++)
+      if (m.inputs[k].find(key) != std::string::npos) return static_cast<int>(k);
+    throw InputError(model_path + ": no input column containing '" + key + "' (have mass, slab, velocity?)");
+  };
+  const int im = find("mass"), ih = find("slab"), iv = find("velocity");
+
+  runwaydem::ProjectileShape shape;
+  const std::string msg = shape.set_ogive(caliber, length, crh);
+  if (!msg.empty()) throw InputError("projectile: " + msg);
+  CriticalOptions opt;
+  opt.criterion = parse_criterion(crit);
+  opt.s_com = shape.mass_properties(7850.0).s_com;
+  opt.length = length;
+  opt.vmin = vmin;
+  opt.vmax = vmax;
+  opt.ga.seed = seed;
+  std::printf("criterion: %s\n", criterion_name(opt.criterion).c_str());
+  std::printf("projectile: ogive CRH %g, caliber %g m, length %g m, centre of mass %.4f m behind the tip\n", crh,
+              caliber, length, opt.s_com);
+  std::printf("%8s %8s %12s %12s %10s %8s %18s\n", "mass_kg", "slab_m", "target_DOP_m", "v_root_m_s", "v_GA_m_s",
+              "|diff|", "members mean+-sd");
+  std::ostringstream os;
+  os << "mass_kg,slab_thickness_m,criterion,target_dop_m,v_critical_root_m_s,v_critical_ga_m_s,bracketed,"
+        "members_mean_m_s,members_sd_m_s,members_bracketed\n";
+  std::ostringstream conv;
+  std::vector<std::ostringstream> curves(masses.size()), marks(masses.size());
+  int ncurve = 0;
+  for (size_t im_ = 0; im_ < masses.size(); im_++)
+    for (double h : slabs) {
+      const double mass = masses[im_];
+      auto dop_of = [&](const Model &mod, double v) {
+        std::vector<double> x(mod.inputs.size());
+        x[im] = mass;
+        x[ih] = h;
+        x[iv] = v;
+        return mod.predict(x);
+      };
+      const CriticalResult r = critical_velocity([&](double v) { return dop_of(m, v); }, h, opt);
+      // uncertainty: the critical velocity of every member on its own
+      std::vector<double> vm;
+      for (const auto &mem : m.members) {
+        Model one = m;
+        one.members = {mem};
+        CriticalOptions o1 = opt;
+        o1.ga.generations = 1;    // root finder only
+        o1.ga.population = 2;
+        const auto r1 = critical_velocity([&](double v) { return dop_of(one, v); }, h, o1);
+        if (r1.bracketed) vm.push_back(r1.v_root);
+      }
+      double mean = 0.0, sd = 0.0;
+      for (double v : vm) mean += v;
+      if (!vm.empty()) mean /= vm.size();
+      for (double v : vm) sd += (v - mean) * (v - mean);
+      if (vm.size() > 1) sd = std::sqrt(sd / (vm.size() - 1));
+      char ms[64];
+      std::snprintf(ms, sizeof(ms), "%.1f +- %.1f (%zu/%zu)", mean, sd, vm.size(), m.members.size());
+      char root[32], diff[32];
+      std::snprintf(root, sizeof(root), "%.3f", r.v_root);
+      std::snprintf(diff, sizeof(diff), "%.3f", std::fabs(r.v_root - r.v_ga));
+      std::printf("%8g %8g %12.4f %12s %10.3f %8s %18s\n", mass, h, r.target_depth, r.bracketed ? root : "none",
+                  r.v_ga, r.bracketed ? diff : "-", ms);
+      os << mass << "," << h << "," << crit << "," << r.target_depth << ","
+         << (r.bracketed ? std::to_string(r.v_root) : "nan") << "," << r.v_ga << "," << (r.bracketed ? 1 : 0)
+         << "," << mean << "," << sd << "," << vm.size() << "\n";
+      for (size_t g = 0; g < r.ga.history.size(); g++) conv << g << " " << r.ga.history[g] << "\n";
+      conv << "\n\n";
+      curves[im_] << "# mass " << mass << " kg, slab " << h << " m\n";
+      for (double v = vmin; v <= vmax + 1e-9; v += 1.0) curves[im_] << v << " " << dop_of(m, v) << "\n";
+      curves[im_] << "\n\n";
+      if (r.bracketed) marks[im_] << r.v_root << " " << r.target_depth << "\n";
+      ncurve++;
+    }
+  if (!csv_out.empty()) write_text_atomic(csv_out, os.str(), force);
+  if (!png_prefix.empty()) {
+    write_text_atomic(png_prefix + "_ga.dat", conv.str(), true);
+    std::ostringstream g1;
+    g1 << "set logscale y\nset grid\nset xlabel 'generation'\nset ylabel '|DOP(v) - target| [m]'\n"
+       << "set title 'GA convergence of the critical-velocity search'\nunset key\n"
+       << "plot for [i=0:" << ncurve - 1 << "] '" << png_prefix << "_ga.dat' index i using 1:($2+1e-12) with lines\n";
+    gnuplot(g1.str(), png_prefix + "_ga.png");
+    for (size_t im_ = 0; im_ < masses.size(); im_++) {
+      char tag[32];
+      std::snprintf(tag, sizeof(tag), "%g", masses[im_]);
+      const std::string base = png_prefix + "_dop_m" + tag;
+      write_text_atomic(base + ".dat", curves[im_].str(), true);
+      write_text_atomic(base + "_crit.dat", marks[im_].str() + "\n", true);
+      std::ostringstream g2;
+      g2 << "set grid\nset xlabel 'striking velocity [m/s]'\nset ylabel 'DOP [m]'\nset key top left\n"
+         << "set title 'surrogate DOP, mass " << tag << " kg; points: critical velocity (" << crit << ")'\nplot ";
+      for (size_t k = 0; k < slabs.size(); k++)
+        g2 << "'" << base << ".dat' index " << k << " using 1:2 with lines lw 2 title 'h_c = " << slabs[k]
+           << " m', ";
+      g2 << "'" << base << "_crit.dat' using 1:2 with points pt 7 ps 1.5 lc rgb 'black' title 'critical'\n";
+      gnuplot(g2.str(), base + ".png");
+    }
+  }
+  return 0;
+}
+
+}    // namespace
+
+int main(int argc, char **argv)
+{
+  CLI::App app{"dem-surrogate: GA-initialised 3-5-1 neural-network surrogate of the DOP, and the critical\n"
+               "striking velocity (doc/dem_surrogate.md)."};
+  app.require_subcommand(1);
+
+  Common tc;
+  std::string model = "model.json", pred_csv, png;
+  double fraction = 0.8;
+  auto *train_cmd = app.add_subcommand("train", "train a model (one random train/test split)");
+  add_common(train_cmd, tc);
+  train_cmd->add_option("--model", model, "model file to write (JSON)")->capture_default_str();
+  train_cmd->add_option("--predictions", pred_csv, "CSV of every row's prediction");
+  train_cmd->add_option("--plot", png, "PNG of predicted vs actual");
+  train_cmd->add_option("--train-fraction", fraction, "fraction of rows for training")->check(CLI::Range(0.1, 1.0))->capture_default_str();
+
+  std::string pmodel, pdata, pout;
+  std::vector<double> px;
+  bool pforce = false;
+  auto *pred_cmd = app.add_subcommand("predict", "predict with a saved model");
+  pred_cmd->add_option("--model", pmodel, "model file (JSON)")->required()->check(CLI::ExistingFile);
+  pred_cmd->add_option("--x", px, "input values in the model's input order");
+  pred_cmd->add_option("--data", pdata, "CSV with the model's input columns")->check(CLI::ExistingFile);
+  pred_cmd->add_option("--out", pout, "CSV to write (default: stdout)");
+  pred_cmd->add_flag("--force", pforce, "overwrite --out");
+
+  Common cc;
+  int folds = 5, repeats = 3;
+  std::string cvjson;
+  auto *cv_cmd = app.add_subcommand("cv", "pooled repeated k-fold cross-validation");
+  add_common(cv_cmd, cc);
+  cv_cmd->add_option("--folds", folds, "folds")->check(CLI::Range(2, 1000))->capture_default_str();
+  cv_cmd->add_option("--repeats", repeats, "repeats (reshuffled)")->check(CLI::PositiveNumber)->capture_default_str();
+  cv_cmd->add_option("--json", cvjson, "write the summary as JSON");
+
+  Common sc;
+  int nseeds = 20;
+  std::string seedcsv;
+  auto *seeds_cmd = app.add_subcommand("seeds", "the paper's protocol (one 80/20 split) over many seeds");
+  add_common(seeds_cmd, sc);
+  seeds_cmd->add_option("--seeds", nseeds, "number of seeds")->check(CLI::PositiveNumber)->capture_default_str();
+  seeds_cmd->add_option("--csv", seedcsv, "per-seed metrics CSV");
+
+  std::string cmodel, crit = "com", ccsv, cpng;
+  std::vector<double> masses = {9, 10, 11, 12, 13}, slabs = {0.2, 0.25, 0.3, 0.35, 0.4};
+  double vmin = 150, vmax = 300, caliber = 0.076, length = 0.48, crh = 3.0;
+  unsigned cseed = 1;
+  bool cforce = false;
+  auto *crit_cmd = app.add_subcommand("critical", "critical striking velocity per mass and slab thickness");
+  crit_cmd->add_option("--model", cmodel, "model file (JSON)")->required()->check(CLI::ExistingFile);
+  crit_cmd->add_option("--criterion", crit, "tip | com | tail: which point rests at the interface")
+      ->check(CLI::IsMember({"tip", "com", "tail"}))->capture_default_str();
+  crit_cmd->add_option("--masses", masses, "projectile masses [kg]")->capture_default_str();
+  crit_cmd->add_option("--slabs", slabs, "slab thicknesses [m]")->capture_default_str();
+  crit_cmd->add_option("--vmin", vmin, "lowest velocity searched [m/s]")->capture_default_str();
+  crit_cmd->add_option("--vmax", vmax, "highest velocity searched [m/s]")->capture_default_str();
+  crit_cmd->add_option("--caliber", caliber, "projectile caliber [m] (ogive, for the centre of mass)")->capture_default_str();
+  crit_cmd->add_option("--length", length, "projectile length [m]")->capture_default_str();
+  crit_cmd->add_option("--crh", crh, "ogive CRH")->capture_default_str();
+  crit_cmd->add_option("--seed", cseed, "GA seed")->capture_default_str();
+  crit_cmd->add_option("--csv", ccsv, "table of critical velocities (CSV)");
+  crit_cmd->add_option("--plot", cpng, "prefix for PNG plots (GA convergence, DOP curves)");
+  crit_cmd->add_flag("--force", cforce, "overwrite existing outputs");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*train_cmd) return cmd_train(tc, model, pred_csv, png, fraction);
+    if (*pred_cmd) {
+      if (px.empty() && pdata.empty()) throw InputError("predict needs --x values or --data");
+      return cmd_predict(pmodel, px, pdata, pforce, pout);
+    }
+    if (*cv_cmd) return cmd_cv(cc, folds, repeats, cvjson);
+    if (*seeds_cmd) return cmd_seeds(sc, nseeds, fraction, seedcsv);
+    if (*crit_cmd) {
+      if (masses.empty() || slabs.empty()) throw InputError("--masses and --slabs need values");
+      return cmd_critical(cmodel, masses, slabs, crit, vmin, vmax, caliber, length, crh, cseed, ccsv, cpng, cforce);
+    }
+  } catch (const InputError &e) {
+    std::cerr << "dem-surrogate: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception &e) {
+    std::cerr << "dem-surrogate: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
