@@ -15,6 +15,11 @@ add_test(NAME projectile_geometry COMMAND test_projectile_geometry)
 add_executable(test_post_numerics test_post_numerics.cpp)
 target_link_libraries(test_post_numerics PRIVATE runwaydem_post GTest::gtest_main)
 add_test(NAME post_numerics COMMAND test_post_numerics)
+add_executable(test_surrogate test_surrogate.cpp)
+target_link_libraries(test_surrogate PRIVATE runwaydem_post GTest::gtest_main)
+target_compile_definitions(test_surrogate PRIVATE RUNWAYDEM_DATA_DIR="${CMAKE_SOURCE_DIR}/decks/data")
+add_test(NAME surrogate COMMAND test_surrogate)
+set_tests_properties(surrogate PROPERTIES TIMEOUT 600)
 
 # in-process LAMMPS tests of the styles (the plugin is loaded via LAMMPS_PLUGIN_PATH)
 function(runwaydem_style_test name)
@@ -101,3 +106,24 @@ add_test(NAME deck_projectile_np2
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_deck.sh 2 ${CMAKE_BINARY_DIR}/lmp
           ${CMAKE_SOURCE_DIR}/examples/projectile/in.projectile ${CMAKE_CURRENT_SOURCE_DIR}/reference/projectile.txt 0.05)
 set_tests_properties(deck_projectile_np2 PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
+
+# dem-surrogate CLI: help, and clear errors with non-zero exit on bad input
+set(_ds ${CMAKE_BINARY_DIR}/dem-surrogate)
+set(_data ${CMAKE_SOURCE_DIR}/decks/data/runway_dop.csv)
+add_test(NAME dem_surrogate_help COMMAND ${_ds} --help)
+set_tests_properties(dem_surrogate_help PROPERTIES PASS_REGULAR_EXPRESSION "train.*predict.*cv.*seeds.*critical")
+foreach(case
+    "missing_file|train --data /nonexistent.csv --model x.json|File does not exist: /nonexistent.csv"
+    "bad_column|train --data ${_data} --output dop --model x.json|no column 'dop' \\(columns: run, mass_kg"
+    "empty_data|train --data ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty.csv --model x.json|empty.csv: no data rows"
+    "short_row|train --data ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/short_row.csv --model x.json|short_row.csv:3: 2 fields, the header has 4"
+    "bad_criterion|critical --model ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty.csv --criterion nose|criterion: nose not in"
+    "bad_model|predict --model ${_data} --x 1 2 3|runway_dop.csv: not JSON")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 args)
+  list(GET parts 2 regex)
+  separate_arguments(args)
+  add_test(NAME dem_surrogate_${name} COMMAND sh -c "cd \"$0\" && exe=\"$1\" && shift && \"$exe\" \"$@\" 2>&1; echo exit=$?" ${CMAKE_CURRENT_BINARY_DIR} ${_ds} ${args})
+  set_tests_properties(dem_surrogate_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}(.|\n)*exit=[1-9]")
+endforeach()

@@ -1,0 +1,103 @@
+// The GABP surrogate on the paper's runway table (decks/data/runway_dop.csv):
+// pooled repeated 5-fold cross-validation of an ensemble, agreement of the
+// root finder and the GA on the critical velocity, model round trip, metrics.
+#include "critical.h"
+#include "surrogate.h"
+#include "table.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace runwaydem::post;
+
+#ifndef RUNWAYDEM_DATA_DIR
+#error "RUNWAYDEM_DATA_DIR must point at decks/data"
+#endif
+
+namespace {
+struct Runway {
+  std::vector<std::vector<double>> X;
+  std::vector<double> y;
+  std::vector<std::string> inputs = {"mass_kg", "slab_thickness_m", "striking_velocity_m_s"};
+  Runway()
+  {
+    const Table t = read_csv(std::string(RUNWAYDEM_DATA_DIR) + "/runway_dop.csv");
+    for (const auto &r : t.rows) {
+      X.push_back({r[t.column("mass_kg")], r[t.column("slab_thickness_m")], r[t.column("striking_velocity_m_s")]});
+      y.push_back(r[t.column("dop_m")]);
+    }
+  }
+};
+}    // namespace
+
+TEST(Surrogate, MetricsByHand)
+{
+  const auto m = metrics({1.0, 2.0, 4.0}, {1.0, 3.0, 3.0});
+  EXPECT_NEAR(m.rmse, std::sqrt(2.0 / 3.0), 1e-12);
+  EXPECT_NEAR(m.mae, 2.0 / 3.0, 1e-12);
+  // mean 7/3, SST = (16 + 4 + 4)/9 = 24/9, SSE = 2
+  EXPECT_NEAR(m.r2, 1.0 - 2.0 / (24.0 / 9.0), 1e-12);
+}
+
+TEST(Surrogate, PooledCrossValidationOfAnEnsemble)
+{
+  const Runway d;
+  ASSERT_EQ(d.X.size(), 42u);
+  TrainOptions opt;
+  opt.ensemble = 5;
+  opt.goal = 0.001;
+  opt.seed = 1;
+  const CVResult cv = cross_validate(d.X, d.y, opt, 5, 3);
+  ASSERT_EQ(cv.pooled.n, 126);
+  EXPECT_GE(cv.pooled.r2, 0.90);
+  EXPECT_LE(cv.pooled.rmse, 0.40);
+}
+
+TEST(Surrogate, ModelRoundTripAndSplit)
+{
+  const Runway d;
+  TrainOptions opt;
+  opt.ga.generations = 50;
+  opt.ensemble = 2;
+  const Model m = train(d.X, d.y, d.inputs, "dop_m", opt);
+  const Model back = Model::from_json(nlohmann::json::parse(m.to_json().dump()), "memory");
+  for (const auto &x : d.X) EXPECT_DOUBLE_EQ(back.predict(x), m.predict(x));
+  EXPECT_THROW(Model::from_json(nlohmann::json::parse("{\"format\": \"other\"}"), "x.json"), InputError);
+  const Split s = random_split(42, 0.8, 3);
+  EXPECT_EQ(s.train.size(), 34u);
+  EXPECT_EQ(s.test.size(), 8u);
+  const Split s2 = random_split(42, 0.8, 3);
+  EXPECT_EQ(s.test, s2.test);
+}
+
+TEST(Critical, RootFinderAndGAAgree)
+{
+  const Runway d;
+  TrainOptions opt;
+  opt.ensemble = 3;
+  opt.goal = 0.001;
+  const Model m = train(d.X, d.y, d.inputs, "dop_m", opt);
+  CriticalOptions co;
+  co.criterion = Criterion::Com;
+  co.s_com = 0.2676;
+  co.length = 0.48;
+  int bracketed = 0;
+  for (double mass : {9.0, 13.0})
+    for (double h : {0.2, 0.3, 0.4}) {
+      const auto r = critical_velocity([&](double v) { return m.predict({mass, h, v}); }, h, co);
+      if (!r.bracketed) continue;
+      bracketed++;
+      EXPECT_NEAR(r.v_ga, r.v_root, 0.5) << "mass " << mass << " slab " << h;
+      EXPECT_NEAR(m.predict({mass, h, r.v_root}), h + 0.2676, 1e-6);
+    }
+  EXPECT_GE(bracketed, 5);
+  // criteria: the tip needs a lower velocity than the centre of mass
+  co.criterion = Criterion::Tip;
+  const auto tip = critical_velocity([&](double v) { return m.predict({13.0, 0.3, v}); }, 0.3, co);
+  co.criterion = Criterion::Com;
+  const auto com = critical_velocity([&](double v) { return m.predict({13.0, 0.3, v}); }, 0.3, co);
+  ASSERT_TRUE(tip.bracketed && com.bracketed);
+  EXPECT_LT(tip.v_root, com.v_root);
+  EXPECT_THROW(parse_criterion("nose"), InputError);
+}
