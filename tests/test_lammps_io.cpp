@@ -1,0 +1,124 @@
+// Readers of LAMMPS output on hand-made fixtures: logs with several runs and
+// RESULT lines, a truncated log, fix ave/time files, dump custom files with
+// changing atom counts and columns in another order (plain and gzip), a
+// truncated dump, dump local entries.
+#include "lammps_io.h"
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+using namespace runwaydem::post;
+
+#ifndef FIXTURES
+#error "FIXTURES must point at tests/fixtures"
+#endif
+
+namespace {
+std::string fx(const char *name)
+{
+  return std::string(FIXTURES) + "/" + name;
+}
+template <class F> std::string error_of(F f)
+{
+  try {
+    f();
+  } catch (const InputError &e) {
+    return e.what();
+  }
+  return "";
+}
+}    // namespace
+
+TEST(LammpsIO, LogWithTwoRunsAndResult)
+{
+  const LogFile log = read_log(fx("log_two_runs.lammps"));
+  ASSERT_EQ(log.runs.size(), 2u);
+  EXPECT_TRUE(log.runs[0].complete);
+  EXPECT_EQ(log.runs[0].rows.size(), 3u);    // the WARNING line is skipped
+  const int v = log.runs[0].column("f_shot[6]", log.path);
+  EXPECT_EQ(v, 3);
+  EXPECT_DOUBLE_EQ(log.runs[0].rows[2][v], 249.0);
+  // second run: other columns, found by name
+  EXPECT_DOUBLE_EQ(log.runs[1].rows[1][log.runs[1].column("c_nb[1]", log.path)], 12.0);
+  ASSERT_EQ(log.results.size(), 1u);
+  EXPECT_EQ(log.result_tags[0], "runway");
+  EXPECT_EQ(log.results[0].at("crater"), "bulge");
+  EXPECT_EQ(log.results[0].at("dop_m"), "0.41");
+  EXPECT_NE(error_of([&] { log.runs[0].column("f_shot[99]", log.path); }).find("no column 'f_shot[99]'"),
+            std::string::npos);
+}
+
+TEST(LammpsIO, TruncatedLogIsAnError)
+{
+  const auto msg = error_of([] { read_log(fx("log_truncated.lammps")); });
+  EXPECT_NE(msg.find("log_truncated.lammps: truncated"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("line 4"), std::string::npos) << msg;
+}
+
+TEST(LammpsIO, TimeSeries)
+{
+  const Table t = read_time_series(fx("decel.txt"));
+  ASSERT_EQ(t.rows.size(), 4u);
+  EXPECT_EQ(t.header[0], "TimeStep");
+  const auto g = t.values("f_shot[8]");
+  EXPECT_DOUBLE_EQ(g[2], 3500.25);
+}
+
+TEST(LammpsIO, DumpChangingAtomsAndColumnOrder)
+{
+  const auto frames = read_dump(fx("dump_changing.lammpstrj"));
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[0].rows.size(), 3u);
+  EXPECT_EQ(frames[1].rows.size(), 2u);
+  EXPECT_EQ(frames[1].timestep, 100);
+  // atom 3's velocity by id, whatever the row and column order
+  for (const auto &fr : frames) {
+    const auto idx = fr.index_by_id("dump");
+    const double vx = fr.rows[idx.at(3)][fr.column("vx", "dump")];
+    EXPECT_DOUBLE_EQ(vx, fr.timestep == 0 ? 1.5 : 1.4);
+  }
+  EXPECT_EQ(frames[1].index_by_id("dump").count(2), 0u);    // atom 2 left
+  EXPECT_DOUBLE_EQ(frames[0].box[0][0], -1.0);
+}
+
+TEST(LammpsIO, GzipDumpReadsTheSame)
+{
+  std::ifstream in(fx("dump_changing.lammpstrj"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string gz = ::testing::TempDir() + "dump_changing.lammpstrj.gz";
+  gzFile f = gzopen(gz.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  gzwrite(f, ss.str().data(), static_cast<unsigned>(ss.str().size()));
+  gzclose(f);
+  const auto a = read_dump(fx("dump_changing.lammpstrj"));
+  const auto b = read_dump(gz);
+  std::remove(gz.c_str());
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t k = 0; k < a.size(); k++) EXPECT_EQ(a[k].rows, b[k].rows);
+}
+
+TEST(LammpsIO, TruncatedAndMalformedDumps)
+{
+  auto msg = error_of([] { read_dump(fx("dump_truncated.lammpstrj")); });
+  EXPECT_NE(msg.find("dump_truncated.lammpstrj: truncated: frame at step 100 announces 2 rows"), std::string::npos)
+      << msg;
+  msg = error_of([] { read_dump(fx("decel.txt")); });
+  EXPECT_NE(msg.find("decel.txt:1: expected 'ITEM: TIMESTEP'"), std::string::npos) << msg;
+  msg = error_of([] { read_dump(fx("does_not_exist.dump")); });
+  EXPECT_NE(msg.find("does_not_exist.dump: cannot open"), std::string::npos) << msg;
+}
+
+TEST(LammpsIO, DumpLocalEntries)
+{
+  const auto frames = read_dump(fx("broken_local.dump"));
+  ASSERT_EQ(frames.size(), 1u);
+  const int mode = frames[0].column("mode", "d");
+  int tension = 0;
+  for (const auto &r : frames[0].rows) tension += r[mode] == 1.0;
+  EXPECT_EQ(tension, 2);
+}
