@@ -131,3 +131,29 @@ foreach(case
   add_test(NAME dem_surrogate_${name} COMMAND sh -c "cd \"$0\" && exe=\"$1\" && shift && \"$exe\" \"$@\" 2>&1; echo exit=$?" ${CMAKE_CURRENT_BINARY_DIR} ${_ds} ${args})
   set_tests_properties(dem_surrogate_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}(.|\n)*exit=[1-9]")
 endforeach()
+
+# dem-collect on fixture run folders (text and gzip readers are unit-tested in lammps_io)
+set(_dc ${CMAKE_BINARY_DIR}/dem-collect)
+set(_runs ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/runs)
+add_test(NAME dem_collect_rows COMMAND ${_dc} --quiet ${_runs}/run_a ${_runs}/run_b)
+set_tests_properties(dem_collect_rows PROPERTIES PASS_REGULAR_EXPRESSION
+  "run,mass_kg,striking_velocity_m_s,slab_thickness_m,dop_m,residual_velocity_m_s,peak_deceleration_G,broken_tension,broken_shear,crater\n[^\n]*run_a,13,250,0.3,0.41,120.5,3500.25,nan,nan,bulge\n[^\n]*run_b,9,200,0.4,0.27,nan,nan,2,1,hidden")
+add_test(NAME dem_collect_help COMMAND ${_dc} --help)
+set_tests_properties(dem_collect_help PROPERTIES PASS_REGULAR_EXPRESSION "one CSV row per run folder")
+foreach(case
+    "truncated|${_runs}/run_truncated|run_truncated/log.lammps: truncated: the thermo block starting at line 4"
+    "noresult|${_runs}/run_noresult|run_noresult/log.lammps: no RESULT line"
+    "missing|${_runs}/run_missing|run_missing: no log.lammps"
+    "bad_column|--decel-column f_x[8] ${_runs}/run_a|deceleration.txt: no column 'f_x\\[8\\]'")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 args)
+  list(GET parts 2 regex)
+  separate_arguments(args)
+  add_test(NAME dem_collect_${name} COMMAND sh -c "exe=\"$0\" && \"$exe\" --quiet \"$@\" 2>&1; echo exit=$?" ${_dc} ${args})
+  set_tests_properties(dem_collect_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}(.|\n)*exit=[1-9]")
+endforeach()
+add_test(NAME dem_surrogate_text_column
+  COMMAND sh -c "\"$0\" train --data \"$1\" --output crater --model /dev/null 2>&1; echo exit=$?" ${_ds}
+          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/dataset_text.csv)
+set_tests_properties(dem_surrogate_text_column PROPERTIES PASS_REGULAR_EXPRESSION "column 'crater' is not numeric \\(line 2: 'bulge'\\)(.|\n)*exit=[1-9]")

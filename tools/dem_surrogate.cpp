@@ -88,8 +88,8 @@ Data load(const Common &c)
   d.inputs = split_names(c.inputs);
   if (d.inputs.empty()) throw InputError("--inputs: no column names");
   std::vector<int> cols;
-  for (const auto &n : d.inputs) cols.push_back(t.column(n));
-  const int yc = t.column(c.output);
+  for (const auto &n : d.inputs) cols.push_back(t.numeric_column(n));
+  const int yc = t.numeric_column(c.output);
   for (const auto &r : t.rows) {
     std::vector<double> x;
     for (int k : cols) x.push_back(r[k]);
@@ -188,7 +188,7 @@ int cmd_predict(const std::string &model_path, const std::vector<double> &x, con
   if (!data.empty()) {
     const Table t = read_csv(data);
     std::vector<int> cols;
-    for (const auto &n : m.inputs) cols.push_back(t.column(n));
+    for (const auto &n : m.inputs) cols.push_back(t.numeric_column(n));
     std::ostringstream os;
     os.precision(10);
     for (const auto &n : m.inputs) os << n << ",";

@@ -1,6 +1,7 @@
 #include "table.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <cstdio>
 #include <fstream>
@@ -35,9 +36,17 @@ int Table::column(const std::string &name) const
   throw InputError(source + ": no column '" + name + "' (columns: " + have + ")");
 }
 
-std::vector<double> Table::values(const std::string &name) const
+int Table::numeric_column(const std::string &name) const
 {
   const int c = column(name);
+  if (c < static_cast<int>(text_example.size()) && !text_example[c].empty())
+    throw InputError(source + ": column '" + name + "' is not numeric (" + text_example[c] + ")");
+  return c;
+}
+
+std::vector<double> Table::values(const std::string &name) const
+{
+  const int c = numeric_column(name);
   std::vector<double> v;
   v.reserve(rows.size());
   for (const auto &r : rows) v.push_back(r[c]);
@@ -58,6 +67,7 @@ Table read_csv(const std::string &path)
     auto f = split(line);
     if (t.header.empty()) {
       t.header = f;
+      t.text_example.assign(f.size(), "");
       continue;
     }
     if (f.size() != t.header.size())
@@ -68,9 +78,12 @@ Table read_csv(const std::string &path)
       char *end = nullptr;
       errno = 0;
       const double v = std::strtod(f[k].c_str(), &end);
-      if (f[k].empty() || *end != '\0' || errno == ERANGE)
-        throw InputError(path + ":" + std::to_string(lineno) + ": field '" + t.header[k] + "' = '" + f[k] +
-                         "' is not a number");
+      if (f[k].empty() || *end != '\0' || errno == ERANGE) {
+        if (t.text_example[k].empty())
+          t.text_example[k] = "line " + std::to_string(lineno) + ": '" + f[k] + "'";
+        row.push_back(std::nan(""));
+        continue;
+      }
       row.push_back(v);
     }
     t.rows.push_back(std::move(row));

@@ -20,10 +20,15 @@ struct Table {
   int column(const std::string &name) const;
   std::vector<double> values(const std::string &name) const;
   std::string source;    // file it came from
+  // columns holding text (e.g. a crater class): first offending row and value
+  std::vector<std::string> text_example;    // per column; empty for numeric columns
+  // index of a numeric column; a text column raises InputError naming a bad field
+  int numeric_column(const std::string &name) const;
 };
 
-// Numeric CSV with a header line; '#' lines are skipped. Every row must have
-// as many fields as the header and every field must be a number.
+// CSV with a header line; '#' lines are skipped. Every row must have as many
+// fields as the header. Fields that are not numbers make their column a text
+// column (NaN in rows); numeric_column() refuses such a column by name.
 Table read_csv(const std::string &path);
 
 // Write through a temporary file and rename; refuses to replace an existing

@@ -1,0 +1,58 @@
+// dem-collect: build the data set (one row per run folder) from the logs,
+// time series and dumps the decks wrote. A thin CLI over tools/lib/collect.h
+// (doc/dem_collect.md).
+
+#include "collect.h"
+#include "table.h"
+
+#include <CLI/CLI.hpp>
+
+#include <glob.h>
+#include <iostream>
+
+using namespace runwaydem::post;
+
+int main(int argc, char **argv)
+{
+  CLI::App app{"dem-collect: one CSV row per run folder (mass, velocity, slab, DOP, residual velocity,\n"
+               "peak deceleration, broken bonds by mode, crater class) from LAMMPS logs and dumps."};
+  std::vector<std::string> dirs;
+  std::string out;
+  bool force = false, quiet = false;
+  CollectOptions opt;
+  app.add_option("runs", dirs, "run folders or glob patterns (e.g. 'sweep/run_*')")->required();
+  app.add_option("-o,--out", out, "data set CSV to write (default: stdout)");
+  app.add_option("--log", opt.log, "log file name in each folder")->capture_default_str();
+  app.add_option("--deceleration", opt.deceleration, "deceleration time series file name")->capture_default_str();
+  app.add_option("--decel-column", opt.decel_column, "deceleration column [G] in that file")->capture_default_str();
+  app.add_option("--broken", opt.broken, "dump local of broken bonds")->capture_default_str();
+  app.add_flag("--force", force, "overwrite --out");
+  app.add_flag("--quiet", quiet, "no progress messages");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    std::vector<std::string> all;
+    for (const auto &pat : dirs) {
+      glob_t g;
+      if (::glob(pat.c_str(), GLOB_ONLYDIR | GLOB_NOCHECK, nullptr, &g) == 0)
+        for (size_t k = 0; k < g.gl_pathc; k++) all.emplace_back(g.gl_pathv[k]);
+      globfree(&g);
+    }
+    std::vector<RunRow> rows;
+    for (size_t k = 0; k < all.size(); k++) {
+      if (!quiet) std::cerr << "dem-collect: [" << k + 1 << "/" << all.size() << "] " << all[k] << "\n";
+      rows.push_back(collect_run(all[k], opt));
+    }
+    const std::string csv = dataset_csv(rows);
+    if (out.empty())
+      std::cout << csv;
+    else {
+      write_text_atomic(out, csv, force);
+      if (!quiet) std::cerr << "dem-collect: " << rows.size() << " runs written to " << out << "\n";
+    }
+  } catch (const InputError &e) {
+    std::cerr << "dem-collect: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,111 @@
+#include "collect.h"
+
+#include "lammps_io.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <sys/stat.h>
+
+namespace runwaydem::post {
+
+namespace {
+bool exists(const std::string &p)
+{
+  struct stat st;
+  return ::stat(p.c_str(), &st) == 0;
+}
+const std::vector<std::string> NUMERIC = {"mass_kg",         "striking_velocity_m_s", "slab_thickness_m",
+                                          "dop_m",           "residual_velocity_m_s", "peak_deceleration_G",
+                                          "broken_tension",  "broken_shear"};
+}    // namespace
+
+const std::vector<std::string> &dataset_columns()
+{
+  static const std::vector<std::string> cols = [] {
+    std::vector<std::string> c = {"run"};
+    c.insert(c.end(), NUMERIC.begin(), NUMERIC.end());
+    c.push_back("crater");
+    return c;
+  }();
+  return cols;
+}
+
+RunRow collect_run(const std::string &dir, const CollectOptions &opt)
+{
+  RunRow row;
+  row.dir = dir;
+  const std::string logpath = dir + "/" + opt.log;
+  if (!exists(logpath)) throw InputError(dir + ": no " + opt.log + " (not a run folder?)");
+  const LogFile log = read_log(logpath);
+  if (log.results.empty())
+    throw InputError(logpath + ": no RESULT line (the run did not finish or the deck prints none)");
+  const auto &kv = log.results.back();
+  auto get = [&](const std::string &key, bool required) {
+    const auto it = kv.find(key);
+    if (it == kv.end()) {
+      if (required) throw InputError(logpath + ": RESULT line has no " + key);
+      return std::nan("");
+    }
+    char *end = nullptr;
+    const double v = std::strtod(it->second.c_str(), &end);
+    if (it->second.empty() || *end != '\0')
+      throw InputError(logpath + ": RESULT " + key + "=" + it->second + " is not a number");
+    return v;
+  };
+  std::vector<double> v;
+  for (const auto &k : {"mass_kg", "striking_velocity_m_s", "slab_thickness_m", "dop_m"}) v.push_back(get(k, true));
+  v.push_back(get("residual_velocity_m_s", false));
+
+  // peak deceleration from the time series, else from the RESULT line
+  double peak = get("peak_deceleration_G", false);
+  const std::string decpath = dir + "/" + opt.deceleration;
+  if (exists(decpath)) {
+    const Table t = read_time_series(decpath);
+    double mx = 0.0;
+    for (double g : t.values(opt.decel_column)) mx = std::max(mx, g);
+    peak = mx;
+  }
+  v.push_back(peak);
+
+  double nt = get("broken_tension", false), ns = get("broken_shear", false);
+  const std::string brpath = dir + "/" + opt.broken;
+  if ((std::isnan(nt) || std::isnan(ns)) && exists(brpath)) {
+    nt = ns = 0.0;
+    for (const auto &fr : read_dump(brpath)) {
+      const int c = fr.column("mode", brpath);
+      for (const auto &r : fr.rows) (r[c] == 1.0 ? nt : ns) += 1.0;
+    }
+  }
+  v.push_back(nt);
+  v.push_back(ns);
+  row.values = v;
+  const auto it = kv.find("crater");
+  row.crater = it == kv.end() ? "unknown" : it->second;
+  if (row.crater != "open" && row.crater != "bulge" && row.crater != "hidden" && row.crater != "unknown")
+    throw InputError(logpath + ": RESULT crater=" + row.crater + " is not open, bulge or hidden");
+  return row;
+}
+
+std::string dataset_csv(const std::vector<RunRow> &rows)
+{
+  std::ostringstream os;
+  os.precision(10);
+  const auto &cols = dataset_columns();
+  for (size_t k = 0; k < cols.size(); k++) os << (k ? "," : "") << cols[k];
+  os << "\n";
+  for (const auto &r : rows) {
+    os << r.dir;
+    for (double x : r.values) {
+      os << ",";
+      if (std::isnan(x))
+        os << "nan";
+      else
+        os << x;
+    }
+    os << "," << r.crater << "\n";
+  }
+  return os.str();
+}
+
+}    // namespace runwaydem::post

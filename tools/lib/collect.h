@@ -1,0 +1,41 @@
+// The run collector: one row per run folder from what the decks wrote
+// (doc/dem_collect.md gives the convention):
+//   log.lammps          required; its last RESULT line gives the run's
+//                       parameters and results as key=value
+//   deceleration.txt    optional fix ave/time file; peak deceleration = max
+//                       of its deceleration column (default f_shot[8])
+//   broken_bonds.dump   optional dump local of bpm/mohr failures (column
+//                       mode: 1 tension, 2 shear), used when the RESULT line
+//                       has no broken-bond counts
+#ifndef RUNWAYDEM_TOOLS_COLLECT_H
+#define RUNWAYDEM_TOOLS_COLLECT_H
+
+#include "table.h"
+
+#include <string>
+#include <vector>
+
+namespace runwaydem::post {
+
+struct CollectOptions {
+  std::string log = "log.lammps";
+  std::string deceleration = "deceleration.txt";
+  std::string decel_column = "f_shot[8]";
+  std::string broken = "broken_bonds.dump";
+};
+
+// the data set's columns, in order
+const std::vector<std::string> &dataset_columns();
+
+struct RunRow {
+  std::string dir;
+  std::vector<double> values;    // dataset_columns() minus run and crater
+  std::string crater;            // open | bulge | hidden | unknown
+};
+
+RunRow collect_run(const std::string &dir, const CollectOptions &opt);
+std::string dataset_csv(const std::vector<RunRow> &rows);
+
+}    // namespace runwaydem::post
+
+#endif
