@@ -19,6 +19,9 @@ add_executable(test_lammps_io test_lammps_io.cpp)
 target_link_libraries(test_lammps_io PRIVATE runwaydem_post GTest::gtest_main)
 target_compile_definitions(test_lammps_io PRIVATE FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 add_test(NAME lammps_io COMMAND test_lammps_io)
+add_executable(test_analytic_ballistic test_analytic_ballistic.cpp)
+target_link_libraries(test_analytic_ballistic PRIVATE runwaydem_post GTest::gtest_main)
+add_test(NAME analytic_ballistic COMMAND test_analytic_ballistic)
 add_executable(test_surrogate test_surrogate.cpp)
 target_link_libraries(test_surrogate PRIVATE runwaydem_post GTest::gtest_main)
 target_compile_definitions(test_surrogate PRIVATE RUNWAYDEM_DATA_DIR="${CMAKE_SOURCE_DIR}/decks/data")
@@ -157,3 +160,11 @@ add_test(NAME dem_surrogate_text_column
   COMMAND sh -c "\"$0\" train --data \"$1\" --output crater --model /dev/null 2>&1; echo exit=$?" ${_ds}
           ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/dataset_text.csv)
 set_tests_properties(dem_surrogate_text_column PROPERTIES PASS_REGULAR_EXPRESSION "column 'crater' is not numeric \\(line 2: 'bulge'\\)(.|\n)*exit=[1-9]")
+add_test(NAME dem_surrogate_ballistic COMMAND ${_ds} ballistic --data ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/residual.csv --bootstrap 100)
+set_tests_properties(dem_surrogate_ballistic PROPERTIES PASS_REGULAR_EXPRESSION
+  "mass_kg 9, slab_thickness_m 0.3: Vbl = 240.0 m/s(.|\n)*mass_kg 13, slab_thickness_m 0.3: Vbl = 210.0 m/s")
+add_test(NAME dem_surrogate_analytic COMMAND ${_ds} analytic --mass 13 --velocity 250 --slab 0.3)
+set_tests_properties(dem_surrogate_analytic PROPERTIES PASS_REGULAR_EXPRESSION "Forrestal et al. \\(1994\\) DOP, semi-infinite concrete: 0.329[0-9] m(.|\n)*modified NDRC DOP: +0.326[0-9] m")
+add_test(NAME dem_surrogate_cv_dimensionless
+  COMMAND ${_ds} cv --data ${_data} --features dimensionless --folds 3 --repeats 1 --generations 20 --quiet)
+set_tests_properties(dem_surrogate_cv_dimensionless PROPERTIES PASS_REGULAR_EXPRESSION "all +n=42 ")

@@ -2,6 +2,8 @@
 // (train / predict / cv / seeds) and the critical striking velocity search
 // (critical).  A thin CLI over tools/lib (doc/dem_surrogate.md).
 
+#include "analytic.h"
+#include "ballistic.h"
 #include "critical.h"
 #include "plot.h"
 #include "projectile_geometry.h"
@@ -11,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -34,6 +37,7 @@ struct Common {
   bool no_ga = false;
   bool quiet = false;
   bool force = false;
+  std::string features = "raw";
 };
 
 std::vector<std::string> split_names(const std::string &s)
@@ -60,6 +64,8 @@ void add_common(CLI::App *app, Common &c, bool need_data = true)
   app->add_flag("--no-ga", c.no_ga, "random initial weights instead of the GA");
   app->add_flag("--quiet", c.quiet, "no progress messages");
   app->add_flag("--force", c.force, "overwrite existing output files");
+  app->add_option("--features", c.features, "raw inputs, or dimensionless (impact function, h/d, mass ratio)")
+      ->check(CLI::IsMember({"raw", "dimensionless"}))->capture_default_str();
 }
 
 TrainOptions options(const Common &c)
@@ -72,6 +78,7 @@ TrainOptions options(const Common &c)
   o.ga.population = c.population;
   o.ga.generations = c.generations;
   o.use_ga = !c.no_ga;
+  o.features = c.features;
   return o;
 }
 
@@ -226,7 +233,7 @@ int cmd_cv(const Common &c, int folds, int repeats, const std::string &json_out)
   if (!c.quiet)
     std::cerr << "dem-surrogate: " << repeats << " x " << folds << "-fold cross-validation, ensemble of "
               << c.ensemble << "\n";
-  const CVResult cv = cross_validate(d.X, d.y, options(c), folds, repeats, progress(c));
+  const CVResult cv = cross_validate(d.X, d.y, options(c), folds, repeats, progress(c), d.inputs);
   for (size_t r = 0; r < cv.per_repeat.size(); r++) {
     std::printf("repeat %zu: ", r + 1);
     print_metrics("pooled", cv.per_repeat[r]);
@@ -239,6 +246,7 @@ int cmd_cv(const Common &c, int folds, int repeats, const std::string &json_out)
     j["ensemble"] = c.ensemble;
     j["goal"] = c.goal;
     j["seed"] = c.seed;
+    j["features"] = c.features;
     for (const auto &m : cv.per_repeat) j["per_repeat"].push_back({{"rmse_m", m.rmse}, {"r2", m.r2}, {"mae_m", m.mae}});
     j["pooled"] = {{"rmse_m", cv.pooled.rmse}, {"r2", cv.pooled.r2}, {"mae_m", cv.pooled.mae}, {"n", cv.pooled.n}};
     write_text_atomic(json_out, j.dump(2) + "\n", c.force);
@@ -299,7 +307,7 @@ int cmd_seeds(const Common &c, int nseeds, double fraction, const std::string &c
 // ------------------------------------------------------------------ critical
 int cmd_critical(const std::string &model_path, const std::vector<double> &masses,
                  const std::vector<double> &slabs, const std::string &crit, double vmin, double vmax,
-                 double caliber, double length, double crh, unsigned seed, const std::string &csv_out,
+                 double caliber, double length, double crh, double fc, unsigned seed, const std::string &csv_out,
                  const std::string &png_prefix, bool force)
 {
   std::ifstream in(model_path);
@@ -332,11 +340,11 @@ int cmd_critical(const std::string &model_path, const std::vector<double> &masse
   std::printf("criterion: %s\n", criterion_name(opt.criterion).c_str());
   std::printf("projectile: ogive CRH %g, caliber %g m, length %g m, centre of mass %.4f m behind the tip\n", crh,
               caliber, length, opt.s_com);
-  std::printf("%8s %8s %12s %12s %10s %8s %18s\n", "mass_kg", "slab_m", "target_DOP_m", "v_root_m_s", "v_GA_m_s",
-              "|diff|", "members mean+-sd");
+  std::printf("%8s %8s %12s %12s %10s %8s %18s %12s\n", "mass_kg", "slab_m", "target_DOP_m", "v_root_m_s", "v_GA_m_s",
+              "|diff|", "members mean+-sd", "NDRC/Degen");
   std::ostringstream os;
   os << "mass_kg,slab_thickness_m,criterion,target_dop_m,v_critical_root_m_s,v_critical_ga_m_s,bracketed,"
-        "members_mean_m_s,members_sd_m_s,members_bracketed\n";
+        "members_mean_m_s,members_sd_m_s,members_bracketed,ndrc_degen_perforation_m_s\n";
   std::ostringstream conv;
   std::vector<std::ostringstream> curves(masses.size()), marks(masses.size());
   int ncurve = 0;
@@ -372,11 +380,12 @@ int cmd_critical(const std::string &model_path, const std::vector<double> &masse
       char root[32], diff[32];
       std::snprintf(root, sizeof(root), "%.3f", r.v_root);
       std::snprintf(diff, sizeof(diff), "%.3f", std::fabs(r.v_root - r.v_ga));
-      std::printf("%8g %8g %12.4f %12s %10.3f %8s %18s\n", mass, h, r.target_depth, r.bracketed ? root : "none",
-                  r.v_ga, r.bracketed ? diff : "-", ms);
+      const double v_ndrc = ndrc_degen_perforation_velocity(mass, caliber, fc, h);
+      std::printf("%8g %8g %12.4f %12s %10.3f %8s %18s %12.1f\n", mass, h, r.target_depth, r.bracketed ? root : "none",
+                  r.v_ga, r.bracketed ? diff : "-", ms, v_ndrc);
       os << mass << "," << h << "," << crit << "," << r.target_depth << ","
          << (r.bracketed ? std::to_string(r.v_root) : "nan") << "," << r.v_ga << "," << (r.bracketed ? 1 : 0)
-         << "," << mean << "," << sd << "," << vm.size() << "\n";
+         << "," << mean << "," << sd << "," << vm.size() << "," << v_ndrc << "\n";
       for (size_t g = 0; g < r.ga.history.size(); g++) conv << g << " " << r.ga.history[g] << "\n";
       conv << "\n\n";
       curves[im_] << "# mass " << mass << " kg, slab " << h << " m\n";
@@ -407,6 +416,44 @@ int cmd_critical(const std::string &model_path, const std::vector<double> &masse
            << " m', ";
       g2 << "'" << base << "_crit.dat' using 1:2 with points pt 7 ps 1.5 lc rgb 'black' title 'critical'\n";
       gnuplot(g2.str(), base + ".png");
+    }
+  }
+  return 0;
+}
+
+// ------------------------------------------------------------------ ballistic
+int cmd_ballistic(const std::string &data, const std::string &vs_col, const std::string &vr_col,
+                  const std::string &group, int boot, unsigned seed)
+{
+  const Table t = read_csv(data);
+  const int cs = t.numeric_column(vs_col), cr = t.numeric_column(vr_col);
+  std::vector<int> gcols;
+  for (const auto &g : split_names(group))
+    if (!g.empty()) gcols.push_back(t.numeric_column(g));
+  std::map<std::vector<double>, std::pair<std::vector<double>, std::vector<double>>> groups;
+  for (const auto &r : t.rows) {
+    std::vector<double> key;
+    for (int c : gcols) key.push_back(r[c]);
+    const double vr = std::isnan(r[cr]) ? 0.0 : r[cr];    // no crossing recorded: stopped
+    groups[key].first.push_back(r[cs]);
+    groups[key].second.push_back(vr);
+  }
+  std::printf("Recht-Ipson Vr = a (Vs^p - Vbl^p)^(1/p); %d bootstrap resamples, 95%% interval\n", boot);
+  for (const auto &g : groups) {
+    std::string name;
+    for (size_t k = 0; k < gcols.size(); k++) {
+      std::ostringstream v;
+      v << g.first[k];
+      name += (k ? ", " : "") + t.header[gcols[k]] + " " + v.str();
+    }
+    try {
+      const auto fit = fit_recht_ipson(g.second.first, g.second.second);
+      const auto bi = bootstrap_vbl(g.second.first, g.second.second, boot, seed);
+      std::printf("%s: Vbl = %.1f m/s [%.1f, %.1f] (%d fits), a = %.3f, p = %.2f, RMSE %.2f m/s, %zu shots\n",
+                  name.empty() ? "all" : name.c_str(), fit.vbl, bi.lo, bi.hi, bi.samples, fit.a, fit.p, fit.rmse,
+                  g.second.first.size());
+    } catch (const InputError &e) {
+      std::printf("%s: %s\n", name.empty() ? "all" : name.c_str(), e.what());
     }
   }
   return 0;
@@ -477,6 +524,31 @@ int main(int argc, char **argv)
   crit_cmd->add_option("--csv", ccsv, "table of critical velocities (CSV)");
   crit_cmd->add_option("--plot", cpng, "prefix for PNG plots (GA convergence, DOP curves)");
   crit_cmd->add_flag("--force", cforce, "overwrite existing outputs");
+  double cfc = 23e6;
+  crit_cmd->add_option("--fc", cfc, "concrete strength for the NDRC/Degen cross-check [Pa]")->capture_default_str();
+
+  // ballistic limit from residual velocities
+  std::string bdata, bvs = "striking_velocity_m_s", bvr = "residual_velocity_m_s", bgroup = "mass_kg,slab_thickness_m";
+  int bboot = 500;
+  unsigned bseed = 1;
+  auto *bal_cmd = app.add_subcommand("ballistic", "Recht-Ipson ballistic limit per group, with a bootstrap interval");
+  bal_cmd->add_option("--data", bdata, "CSV data set (e.g. from dem-collect)")->required()->check(CLI::ExistingFile);
+  bal_cmd->add_option("--vs", bvs, "striking velocity column")->capture_default_str();
+  bal_cmd->add_option("--vr", bvr, "residual velocity column (0 when not perforated)")->capture_default_str();
+  bal_cmd->add_option("--group", bgroup, "columns that define a group (comma-separated, may be empty)")->capture_default_str();
+  bal_cmd->add_option("--bootstrap", bboot, "bootstrap resamples")->check(CLI::PositiveNumber)->capture_default_str();
+  bal_cmd->add_option("--seed", bseed, "bootstrap seed")->capture_default_str();
+
+  // analytic cross-checks
+  double amass = 13, avel = 250, aslab = 0.3, acal = 0.0762, acrh = 3.0, afc = 23e6, arho = 2380;
+  auto *ana_cmd = app.add_subcommand("analytic", "Forrestal / modified NDRC / Degen estimates for one shot");
+  ana_cmd->add_option("--mass", amass, "projectile mass [kg]")->check(CLI::PositiveNumber)->capture_default_str();
+  ana_cmd->add_option("--velocity", avel, "striking velocity [m/s]")->check(CLI::PositiveNumber)->capture_default_str();
+  ana_cmd->add_option("--slab", aslab, "slab thickness [m]")->check(CLI::PositiveNumber)->capture_default_str();
+  ana_cmd->add_option("--caliber", acal, "caliber [m]")->check(CLI::PositiveNumber)->capture_default_str();
+  ana_cmd->add_option("--crh", acrh, "ogive CRH")->check(CLI::Range(0.5, 100.0))->capture_default_str();
+  ana_cmd->add_option("--fc", afc, "concrete compressive strength [Pa]")->check(CLI::PositiveNumber)->capture_default_str();
+  ana_cmd->add_option("--rho", arho, "concrete density [kg/m^3]")->check(CLI::PositiveNumber)->capture_default_str();
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -489,7 +561,20 @@ int main(int argc, char **argv)
     if (*seeds_cmd) return cmd_seeds(sc, nseeds, fraction, seedcsv);
     if (*crit_cmd) {
       if (masses.empty() || slabs.empty()) throw InputError("--masses and --slabs need values");
-      return cmd_critical(cmodel, masses, slabs, crit, vmin, vmax, caliber, length, crh, cseed, ccsv, cpng, cforce);
+      return cmd_critical(cmodel, masses, slabs, crit, vmin, vmax, caliber, length, crh, cfc, cseed, ccsv, cpng, cforce);
+    }
+    if (*bal_cmd) return cmd_ballistic(bdata, bvs, bvr, bgroup, bboot, bseed);
+    if (*ana_cmd) {
+      std::printf("Forrestal et al. (1994) DOP, semi-infinite concrete: %.4f m\n",
+                  forrestal_dop(amass, acal, acrh, arho, afc, avel));
+      const double x = ndrc_dop(amass, acal, afc, avel);
+      std::printf("modified NDRC DOP:                                  %.4f m\n", x);
+      std::printf("Degen perforation thickness:                        %.4f m (slab %.3f m: %s)\n",
+                  degen_perforation_thickness(x, acal), aslab,
+                  degen_perforation_thickness(x, acal) >= aslab ? "perforated" : "not perforated");
+      std::printf("NDRC/Degen perforation velocity for the slab:       %.1f m/s\n",
+                  ndrc_degen_perforation_velocity(amass, acal, afc, aslab));
+      return 0;
     }
   } catch (const InputError &e) {
     std::cerr << "dem-surrogate: error: " << e.what() << "\n";

@@ -28,8 +28,16 @@ Metrics metrics(const std::vector<double> &pred, const std::vector<double> &actu
   return m;
 }
 
-double Model::predict(const std::vector<double> &x, double *spread) const
+std::vector<double> Model::features_of(const std::vector<double> &x) const
 {
+  if (features == "raw") return x;
+  const double m = x[i_mass], h = x[i_slab], v = x[i_vel], d3 = caliber * caliber * caliber;
+  return {m * v * v / (d3 * fc), h / caliber, m / (rho * d3)};
+}
+
+double Model::predict(const std::vector<double> &xraw, double *spread) const
+{
+  const std::vector<double> x = features_of(xraw);
   std::vector<double> xn(x.size());
   for (size_t i = 0; i < x.size(); i++) xn[i] = (x[i] - xlo[i]) / (xhi[i] - xlo[i]);
   double s = 0.0, s2 = 0.0;
@@ -52,6 +60,8 @@ nlohmann::json Model::to_json() const
   j["output"] = output;
   j["normalisation"] = {{"x_min", xlo}, {"x_max", xhi}, {"y_min", ylo}, {"y_max", yhi}};
   j["hidden"] = members.empty() ? 0 : members[0].net.n_hidden;
+  j["features"] = {{"kind", features}, {"caliber_m", caliber}, {"fc_Pa", fc}, {"rho_kg_m3", rho},
+                   {"i_mass", i_mass}, {"i_slab", i_slab}, {"i_velocity", i_vel}};
   for (const auto &m : members) {
     j["members"].push_back({{"parameters", std::vector<double>(m.net.p.data(), m.net.p.data() + m.net.size())},
                             {"lm_epochs", m.lm.epochs},
@@ -75,6 +85,18 @@ Model Model::from_json(const nlohmann::json &j, const std::string &source)
     m.ylo = nrm.at("y_min").get<double>();
     m.yhi = nrm.at("y_max").get<double>();
     const int hidden = j.at("hidden").get<int>();
+    if (j.contains("features")) {
+      const auto &f = j.at("features");
+      m.features = f.at("kind").get<std::string>();
+      m.caliber = f.at("caliber_m").get<double>();
+      m.fc = f.at("fc_Pa").get<double>();
+      m.rho = f.at("rho_kg_m3").get<double>();
+      m.i_mass = f.at("i_mass").get<int>();
+      m.i_slab = f.at("i_slab").get<int>();
+      m.i_vel = f.at("i_velocity").get<int>();
+      if (m.features != "raw" && m.features != "dimensionless")
+        throw InputError(source + ": unknown feature kind '" + m.features + "'");
+    }
     for (const auto &mj : j.at("members")) {
       Member mem;
       mem.net = MLP(static_cast<int>(m.inputs.size()), hidden);
@@ -89,7 +111,7 @@ Model Model::from_json(const nlohmann::json &j, const std::string &source)
     throw InputError(source + ": malformed model: " + e.what());
   }
   if (m.members.empty()) throw InputError(source + ": model has no members");
-  if (m.xlo.size() != m.inputs.size() || m.xhi.size() != m.inputs.size())
+  if (m.features == "raw" && (m.xlo.size() != m.inputs.size() || m.xhi.size() != m.inputs.size()))
     throw InputError(source + ": normalisation does not match the inputs");
   return m;
 }
@@ -99,29 +121,46 @@ Model train(const std::vector<std::vector<double>> &X, const std::vector<double>
             const std::function<void(const std::string &)> &progress)
 {
   const int n = static_cast<int>(X.size());
-  const int nin = static_cast<int>(inputs.size());
   if (n == 0) throw InputError("no training rows");
   Model model;
   model.inputs = inputs;
   model.output = output;
+  model.features = opt.features;
+  model.caliber = opt.caliber;
+  model.fc = opt.fc;
+  model.rho = opt.rho;
+  if (opt.features == "dimensionless") {
+    auto find = [&](const std::string &key) {
+      for (size_t k = 0; k < inputs.size(); k++)
+        if (inputs[k].find(key) != std::string::npos) return static_cast<int>(k);
+      throw InputError("dimensionless features need an input column containing '" + key + "'");
+    };
+    model.i_mass = find("mass");
+    model.i_slab = find("slab");
+    model.i_vel = find("velocity");
+  } else if (opt.features != "raw")
+    throw InputError("features '" + opt.features + "' must be raw or dimensionless");
+  std::vector<std::vector<double>> F;
+  for (const auto &r : X) F.push_back(model.features_of(r));
+  const int nin = static_cast<int>(F[0].size());
   model.xlo.assign(nin, 1e300);
   model.xhi.assign(nin, -1e300);
   model.ylo = *std::min_element(y.begin(), y.end());
   model.yhi = *std::max_element(y.begin(), y.end());
-  for (const auto &r : X)
+  for (const auto &r : F)
     for (int i = 0; i < nin; i++) {
       model.xlo[i] = std::min(model.xlo[i], r[i]);
       model.xhi[i] = std::max(model.xhi[i], r[i]);
     }
   for (int i = 0; i < nin; i++)
-    if (!(model.xhi[i] > model.xlo[i])) throw InputError("input '" + inputs[i] + "' is constant in the training data");
+    if (!(model.xhi[i] > model.xlo[i])) throw InputError("input " + std::to_string(i + 1) + " is constant in the training data");
   if (!(model.yhi > model.ylo)) throw InputError("output '" + output + "' is constant in the training data");
 
   // min-max normalisation to [0, 1]
   Eigen::MatrixXd Xn(n, nin);
   Eigen::VectorXd yn(n);
   for (int r = 0; r < n; r++) {
-    for (int i = 0; i < nin; i++) Xn(r, i) = (X[r][i] - model.xlo[i]) / (model.xhi[i] - model.xlo[i]);
+    for (int i = 0; i < nin; i++) Xn(r, i) = (F[r][i] - model.xlo[i]) / (model.xhi[i] - model.xlo[i]);
     yn[r] = (y[r] - model.ylo) / (model.yhi - model.ylo);
   }
 
@@ -175,13 +214,15 @@ Split random_split(int n, double train_fraction, unsigned seed)
 
 CVResult cross_validate(const std::vector<std::vector<double>> &X, const std::vector<double> &y,
                         const TrainOptions &opt, int folds, int repeats,
-                        const std::function<void(const std::string &)> &progress)
+                        const std::function<void(const std::string &)> &progress,
+                        const std::vector<std::string> &input_names)
 {
   const int n = static_cast<int>(X.size());
   if (folds < 2 || folds > n) throw InputError("folds must be in [2, " + std::to_string(n) + "]");
   CVResult cv;
   std::vector<double> all_pred, all_act;
-  std::vector<std::string> names(X.empty() ? 0 : X[0].size(), "x");
+  std::vector<std::string> names = input_names;
+  if (names.empty()) names.assign(X.empty() ? 0 : X[0].size(), "x");
   for (int r = 0; r < repeats; r++) {
     std::vector<int> idx(n);
     std::iota(idx.begin(), idx.end(), 0);

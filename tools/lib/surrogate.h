@@ -25,6 +25,11 @@ struct TrainOptions {
   double goal = 0.005;         // LM goal on the normalised MSE
   unsigned seed = 1;
   int ensemble = 1;            // members trained from seeds seed, seed+1, ...
+  // "raw": the inputs as given; "dimensionless": (mass, slab, velocity) ->
+  // (I = m V^2 / (d^3 fc), h / d, m / (rho d^3)), the impact function, the
+  // slab in calibres and the mass ratio (columns found by name)
+  std::string features = "raw";
+  double caliber = 0.076, fc = 23e6, rho = 7850.0;
 };
 
 struct Member {
@@ -46,6 +51,12 @@ struct Model {
   std::vector<double> xlo, xhi;   // min-max of the training inputs
   double ylo = 0.0, yhi = 1.0;    // and output
   std::vector<Member> members;
+  std::string features = "raw";
+  double caliber = 0.076, fc = 23e6, rho = 7850.0;
+  int i_mass = -1, i_slab = -1, i_vel = -1;
+
+  // the network's input vector for physical inputs x
+  std::vector<double> features_of(const std::vector<double> &x) const;
 
   // mean over the members (physical units); spread = their standard deviation
   double predict(const std::vector<double> &x, double *spread = nullptr) const;
@@ -72,7 +83,8 @@ struct CVResult {
 // ensemble of opt.ensemble members) that never saw it.
 CVResult cross_validate(const std::vector<std::vector<double>> &X, const std::vector<double> &y,
                         const TrainOptions &opt, int folds, int repeats,
-                        const std::function<void(const std::string &)> &progress = nullptr);
+                        const std::function<void(const std::string &)> &progress = nullptr,
+                        const std::vector<std::string> &input_names = {});
 
 }    // namespace runwaydem::post
 

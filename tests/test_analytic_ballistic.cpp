@@ -1,0 +1,69 @@
+// Analytic penetration formulas against hand values, and the Recht-Ipson
+// ballistic-limit fit with its bootstrap interval on synthetic data.
+#include "analytic.h"
+#include "ballistic.h"
+#include "table.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace runwaydem::post;
+
+TEST(Analytic, ForrestalHandValue)
+{
+  // 13 kg, 76.2 mm, CRH 3 into 23 MPa concrete of 2380 kg/m^3 at 250 m/s, by hand:
+  // N = 23/216 = 0.1065, S = 82.6 * 23^-0.544 = 15.02, V1 = 208.5 m/s,
+  // P = 5.625 ln(1.0319) + 4a = 0.1768 + 0.1524 = 0.329 m
+  EXPECT_NEAR(forrestal_dop(13.0, 0.0762, 3.0, 2380.0, 23e6, 250.0), 0.329, 0.002);
+  // deeper for faster shots, heavier projectiles, weaker concrete
+  EXPECT_GT(forrestal_dop(13.0, 0.0762, 3.0, 2380.0, 23e6, 337.0), 0.329);
+  EXPECT_GT(forrestal_dop(13.0, 0.0762, 3.0, 2380.0, 13e6, 250.0), 0.329);
+  EXPECT_EQ(forrestal_dop(13.0, 0.0762, 3.0, 2380.0, 23e6, 20.0), 0.0);    // crater stage only
+}
+
+TEST(Analytic, ModifiedNDRCMatchesTheImperialForm)
+{
+  // imperial: G = (180/sqrt(fc psi)) N* (W lb / d in) (V fps / (1000 d in))^1.8
+  const double m = 13.0, d = 0.0762, fc = 23e6, v = 250.0;
+  const double W = m / 0.45359237, din = d / 0.0254, fcpsi = fc / 6894.757, vfps = v / 0.3048;
+  const double G = 180.0 / std::sqrt(fcpsi) * 1.14 * W / din * std::pow(vfps / (1000.0 * din), 1.8);
+  const double x = (G <= 1.0 ? 2.0 * std::sqrt(G) : G + 1.0) * din * 0.0254;
+  EXPECT_NEAR(ndrc_dop(m, d, fc, v), x, 0.01 * x);
+  EXPECT_NEAR(ndrc_dop(m, d, fc, v), 0.326, 0.002);
+}
+
+TEST(Analytic, DegenPerforationThickness)
+{
+  const double d = 0.1;
+  // the two branches meet at x/d = 1.52 (t/d = 2.651)
+  EXPECT_NEAR(degen_perforation_thickness(1.52 * d, d), 2.651 * d, 1e-3 * d);
+  EXPECT_NEAR(degen_perforation_thickness(1.0 * d, d), 1.9 * d, 1e-12);
+  EXPECT_NEAR(degen_perforation_thickness(4.0 * d, d), (0.69 + 1.29 * 4.0) * d, 1e-12);
+  const double v = ndrc_degen_perforation_velocity(13.0, 0.0762, 23e6, 0.3);
+  EXPECT_NEAR(degen_perforation_thickness(ndrc_dop(13.0, 0.0762, 23e6, v), 0.0762), 0.3, 1e-9);
+}
+
+TEST(Ballistic, RechtIpsonRecoversTheLimitWithBootstrapInterval)
+{
+  const double a = 0.85, p = 2.2, vbl = 210.0;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 2.0);
+  std::vector<double> vs, vr;
+  for (double v = 150.0; v <= 300.0; v += 7.5) {
+    vs.push_back(v);
+    const double t = v > vbl ? a * std::pow(std::pow(v, p) - std::pow(vbl, p), 1.0 / p) : 0.0;
+    vr.push_back(t > 0.0 ? std::max(0.0, t + noise(rng)) : 0.0);
+  }
+  const auto fit = fit_recht_ipson(vs, vr);
+  EXPECT_NEAR(fit.vbl, vbl, 3.0);
+  EXPECT_NEAR(fit.a, a, 0.05);
+  EXPECT_LT(fit.rmse, 3.0);
+  const auto bi = bootstrap_vbl(vs, vr, 200, 9);
+  EXPECT_GT(bi.samples, 150);
+  EXPECT_LE(bi.lo, vbl);
+  EXPECT_GE(bi.hi, vbl);
+  EXPECT_LT(bi.hi - bi.lo, 20.0);
+  EXPECT_THROW(fit_recht_ipson({200, 210, 220, 230}, {0, 0, 0, 0}), InputError);
+}
