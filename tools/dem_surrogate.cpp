@@ -223,6 +223,21 @@ int cmd_predict(const std::string &model_path, const std::vector<double> &x, con
   double sp = 0.0;
   const double p = m.predict(x, &sp);
   std::printf("%s = %.6g +- %.3g (%zu members)\n", m.output.c_str(), p, sp, m.members.size());
+  // outside sanity band (ogive 76 mm CRH 3 into 23 MPa concrete, doc/dem_surrogate.md)
+  int im = -1, ih = -1, iv = -1;
+  for (size_t k = 0; k < m.inputs.size(); k++) {
+    if (m.inputs[k].find("mass") != std::string::npos) im = static_cast<int>(k);
+    if (m.inputs[k].find("slab") != std::string::npos) ih = static_cast<int>(k);
+    if (m.inputs[k].find("velocity") != std::string::npos) iv = static_cast<int>(k);
+  }
+  if (im >= 0 && iv >= 0) {
+    const double x_ndrc = ndrc_dop(x[im], 0.076, 23e6, x[iv]);
+    std::printf("analytic band (semi-infinite concrete): Forrestal DOP %.3f m, modified NDRC DOP %.3f m",
+                forrestal_dop(x[im], 0.076, 3.0, 2380.0, 23e6, x[iv]), x_ndrc);
+    if (ih >= 0)
+      std::printf(", Degen perforation thickness %.3f m (slab %.3g m)", degen_perforation_thickness(x_ndrc, 0.076), x[ih]);
+    std::printf("\n");
+  }
   return 0;
 }
 
