@@ -25,6 +25,7 @@
 #include "math_extra.h"
 #include "neighbor.h"
 #include "pair.h"
+#include "platform.h"
 #include "timer.h"
 #include "update.h"
 
@@ -48,7 +49,7 @@ FixProjectile::FixProjectile(LAMMPS *lmp, int narg, char **arg) :
     gvec{0, 0, 0}, maxdepth(0.0), plane_flag(0), plane_ref(TIP), crossed(0), plane_depth(0.0),
     vresidual(0.0), stop_rest(0), stop_rebound(0), stop_depth_flag(0), stopped(0), touched(0),
     stop_vmin(0.0), stop_depth(0.0), grid_inv(0.0), grid_nlocal(-1), rmax_local(0.0),
-    grid_built(false), pair_kn(nullptr), pair_mode(nullptr)
+    grid_built(false), pair_kn(nullptr), pair_mode(nullptr), time_contact(0.0)
 {
   if (narg < 4) error->all(FLERR, "Illegal fix projectile command: missing keywords");
 
@@ -483,8 +484,10 @@ void FixProjectile::build_grid()
 
 void FixProjectile::post_force(int /*vflag*/)
 {
+  const double t0 = platform::walltime();
   if (!grid_built || neighbor->ago == 0 || atom->nlocal != grid_nlocal) build_grid();
   contact_forces();
+  time_contact += platform::walltime() - t0;
 }
 
 /* ----------------------------------------------------------------------
@@ -654,6 +657,14 @@ void FixProjectile::end_of_step()
 
 void FixProjectile::post_run()
 {
+  // cost of this fix (grid, contact search, forces, the reduction), slowest rank
+  double tmax = 0.0;
+  MPI_Allreduce(&time_contact, &tmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (comm->me == 0)
+    utils::logmesg(lmp, "Fix projectile {}: {:.6g} s in grid, contact search and forces this run (slowest rank)\n",
+                   id, tmax);
+  time_contact = 0.0;
+
   // the stop ends this run only; later runs continue normally
   if (stopped) {
     timer->reset_timeout();

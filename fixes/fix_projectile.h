@@ -81,6 +81,8 @@ class FixProjectile : public Fix {
   double **pair_kn;
   int **pair_mode;
 
+  double time_contact;    // wall time spent in post_force this run (this rank)
+
   void update_axis();
   void point(int which, double *p) const;
   double depth_of(const double *p) const;

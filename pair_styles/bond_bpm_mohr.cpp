@@ -248,9 +248,9 @@ void BondBPMMohr::compute(int eflag, int vflag)
     // lever arms from each centre to the contact point (split in proportion to radii)
     double a1 = 0.5 * r, a2 = 0.5 * r;
     if (radius) {
-      const double rs = radius[i1] + radius[i2];
-      a1 = r * radius[i1] / rs;
-      a2 = r * radius[i2] / rs;
+      const double rfrac = r / (radius[i1] + radius[i2]);
+      a1 = rfrac * radius[i1];
+      a2 = rfrac * radius[i2];
     }
 
     // relative velocity of the contact point, split into normal and tangential parts
@@ -265,19 +265,21 @@ void BondBPMMohr::compute(int eflag, int vflag)
     double sv[3] = {hist[1], hist[2], hist[3]};
     if (shearupdate) MohrCommon::update_shear(sv, nv, vt, dt);
     const double sx = sv[0], sy = sv[1], sz = sv[2];
-    const double fs = ks_b * sqrt(sx * sx + sy * sy + sz * sz);
+    const double s2 = sx * sx + sy * sy + sz * sz;
 
-    // failure: tension first (Xn > Xb), then Mohr-Coulomb shear, Eq. (5)
+    // failure: tension first (Xn > Xb), then Mohr-Coulomb shear, Eq. (5):
+    // |Fs| > Fs_max = Fs0 - mu_p Fn, compared squared (no sqrt per bond)
     if (break_flag) {
       int failure = 0;
+      const double fsmax = fs0_b - mup_b * fn;
       if (xn > xb_b)
         failure = TENSION;
-      else if (fs > fs0_b - mup_b * fn)
+      else if (fsmax <= 0.0 ? s2 > 0.0 || fsmax < 0.0 : ks_b * ks_b * s2 > fsmax * fsmax)
         failure = SHEAR;
       if (failure) {
         break_mode = failure;
         break_fn = fn;
-        break_fs = fs;
+        break_fs = ks_b * sqrt(s2);
         if (newton_bond || i1 < nlocal) {
           nbroken_local[0] += 1.0;
           nbroken_local[failure] += 1.0;
@@ -336,7 +338,7 @@ void BondBPMMohr::compute(int eflag, int vflag)
     }
 
     if (evflag) {
-      const double ebond = 0.5 * kn_b * xn * xn + 0.5 * ks_b * (sx * sx + sy * sy + sz * sz);
+      const double ebond = 0.5 * kn_b * xn * xn + 0.5 * ks_b * s2;
       ev_tally_xyz(i1, i2, nlocal, newton_bond, ebond, fx, fy, fz, delx, dely, delz);
     }
   }

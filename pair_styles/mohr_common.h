@@ -51,22 +51,26 @@ inline double tangential_velocity(const double *v1, const double *v2, const doub
 }
 
 // Rotate a stored shear displacement into the plane normal to n, keeping its
-// magnitude, then add this step's tangential displacement vt*dt.
+// magnitude, then add this step's tangential displacement vt*dt.  Removing
+// the normal part sdn leaves |s|^2 (1 - x), x = sdn^2 / |s|^2; the magnitude
+// is restored by 1/sqrt(1 - x), by its series 1 + x/2 + 3x^2/8 when x is
+// tiny (the usual per-step rotation; error below 1e-12 for x < 1e-4).
 inline void update_shear(double s[3], const double n[3], const double vt[3], double dt)
 {
   const double smag2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
   if (smag2 > 0.0) {
     const double sdn = s[0] * n[0] + s[1] * n[1] + s[2] * n[2];
-    s[0] -= sdn * n[0];
-    s[1] -= sdn * n[1];
-    s[2] -= sdn * n[2];
-    const double snew2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
-    if (snew2 > 0.0) {
-      const double scale = std::sqrt(smag2 / snew2);
-      s[0] *= scale;
-      s[1] *= scale;
-      s[2] *= scale;
-    }
+    const double x = sdn * sdn / smag2;
+    double scale;
+    if (x < 1e-4)
+      scale = 1.0 + x * (0.5 + 0.375 * x);
+    else if (x < 1.0)
+      scale = 1.0 / std::sqrt(1.0 - x);
+    else
+      scale = 0.0;    // displacement along the normal only: nothing left in the plane
+    s[0] = (s[0] - sdn * n[0]) * scale;
+    s[1] = (s[1] - sdn * n[1]) * scale;
+    s[2] = (s[2] - sdn * n[2]) * scale;
   }
   s[0] += vt[0] * dt;
   s[1] += vt[1] * dt;
