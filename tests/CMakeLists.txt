@@ -168,3 +168,7 @@ set_tests_properties(dem_surrogate_analytic PROPERTIES PASS_REGULAR_EXPRESSION "
 add_test(NAME dem_surrogate_cv_dimensionless
   COMMAND ${_ds} cv --data ${_data} --features dimensionless --folds 3 --repeats 1 --generations 20 --quiet)
 set_tests_properties(dem_surrogate_cv_dimensionless PROPERTIES PASS_REGULAR_EXPRESSION "all +n=42 ")
+
+# packing generator: Fuller sampler and a compacted cube on 1 and 2 ranks
+add_test(NAME packing COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_packing.sh ${CMAKE_BINARY_DIR}/lmp ${CMAKE_SOURCE_DIR}/decks/prep/pack.in)
+set_tests_properties(packing PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
