@@ -172,3 +172,8 @@ set_tests_properties(dem_surrogate_cv_dimensionless PROPERTIES PASS_REGULAR_EXPR
 # packing generator: Fuller sampler and a compacted cube on 1 and 2 ranks
 add_test(NAME packing COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_packing.sh ${CMAKE_BINARY_DIR}/lmp ${CMAKE_SOURCE_DIR}/decks/prep/pack.in)
 set_tests_properties(packing PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
+
+# uniaxial compression of a small specimen against the deck's stored reference
+add_test(NAME deck_uniaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_uniaxial.sh ${CMAKE_BINARY_DIR}/lmp
+         ${CMAKE_SOURCE_DIR}/decks ${CMAKE_CURRENT_SOURCE_DIR}/reference/uniaxial.txt)
+set_tests_properties(deck_uniaxial PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
