@@ -177,3 +177,7 @@ set_tests_properties(packing PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
 add_test(NAME deck_uniaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_uniaxial.sh ${CMAKE_BINARY_DIR}/lmp
          ${CMAKE_SOURCE_DIR}/decks ${CMAKE_CURRENT_SOURCE_DIR}/reference/uniaxial.txt)
 set_tests_properties(deck_uniaxial PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
+
+# fix wall/servo holds the target pressure
+add_test(NAME servo_wall COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_servo.sh ${CMAKE_BINARY_DIR}/lmp ${CMAKE_SOURCE_DIR}/decks)
+set_tests_properties(servo_wall PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)

@@ -1,0 +1,54 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   runwaydem - fix wall/servo: up to six planar walls around a specimen,
+   each held fixed, moved at a given velocity, or servo-controlled to a
+   target normal stress (doc/fix_wall_servo.md)
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(wall/servo,FixWallServo);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_WALL_SERVO_H
+#define LMP_FIX_WALL_SERVO_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixWallServo : public Fix {
+ public:
+  enum Face { XLO = 0, XHI, YLO, YHI, ZLO, ZHI, NFACE };
+  enum Mode { OFF = 0, FIXED, VELOCITY, SERVO };
+
+  FixWallServo(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  void end_of_step() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  int modify_param(int, char **) override;
+
+ private:
+  int mode[NFACE];
+  double vel[NFACE];      // VELOCITY: wall velocity along the axis [m/s]
+  double pos[NFACE];      // wall positions
+  int pos_set;            // positions initialised (from the group bounds or restart)
+  double kn, target, gain, vmax;
+  double force[NFACE];    // compressive normal force on each wall [N]
+  double stress[NFACE];   // force / current face area [Pa]
+  double ncontact[NFACE];
+
+  void init_positions();
+  int parse_face(int narg, char **arg, int iarg);
+  double area(int face) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
