@@ -19,10 +19,19 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <regex>
 #include <string>
 #include <vector>
+
+// a double as LAMMPS input text, exactly (17 significant digits)
+inline std::string fmtd(double v)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
 
 class LAMMPSTest : public ::testing::Test {
  public:

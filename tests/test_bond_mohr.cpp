@@ -12,12 +12,6 @@ namespace {
 constexpr double KN = 1.515e8, KS = 3.294e7, XB = 6.17e-7, FS0 = 112.3, MUP = 0.12;
 constexpr double D = 0.01;
 
-std::string fmtd(double v)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
 }    // namespace
 
 class BondMohrTest : public LAMMPSTest {

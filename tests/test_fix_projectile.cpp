@@ -7,12 +7,6 @@
 #include <string>
 
 namespace {
-std::string fmtd(double v)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
 }    // namespace
 
 class FixProjectileTest : public LAMMPSTest {

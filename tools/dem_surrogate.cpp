@@ -179,19 +179,24 @@ int cmd_train(const Common &c, const std::string &model_path, const std::string 
   return 0;
 }
 
-// ------------------------------------------------------------------ predict
-int cmd_predict(const std::string &model_path, const std::vector<double> &x, const std::string &data,
-                bool force, const std::string &out)
+Model load_model(const std::string &path)
 {
-  std::ifstream in(model_path);
-  if (!in) throw InputError(model_path + ": cannot open");
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open");
   nlohmann::json j;
   try {
     in >> j;
   } catch (const nlohmann::json::exception &e) {
-    throw InputError(model_path + ": not JSON: " + e.what());
+    throw InputError(path + ": not JSON: " + e.what());
   }
-  const Model m = Model::from_json(j, model_path);
+  return Model::from_json(j, path);
+}
+
+// ------------------------------------------------------------------ predict
+int cmd_predict(const std::string &model_path, const std::vector<double> &x, const std::string &data,
+                bool force, const std::string &out)
+{
+  const Model m = load_model(model_path);
   if (!data.empty()) {
     const Table t = read_csv(data);
     std::vector<int> cols;
@@ -325,15 +330,7 @@ int cmd_critical(const std::string &model_path, const std::vector<double> &masse
                  double caliber, double length, double crh, double fc, unsigned seed, const std::string &csv_out,
                  const std::string &png_prefix, bool force)
 {
-  std::ifstream in(model_path);
-  if (!in) throw InputError(model_path + ": cannot open");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception &e) {
-    throw InputError(model_path + ": not JSON: " + e.what());
-  }
-  const Model m = Model::from_json(j, model_path);
+  const Model m = load_model(model_path);
   // which model input is which
   auto find = [&](const std::string &key) {
     for (size_t k = 0; k < m.inputs.size(); k++)
