@@ -6,9 +6,6 @@
 #include <cmath>
 #include <string>
 
-namespace {
-}    // namespace
-
 class FixProjectileTest : public LAMMPSTest {
  protected:
   void box()
