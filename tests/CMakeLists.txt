@@ -64,12 +64,15 @@ foreach(np 1 2)
             ${CMAKE_SOURCE_DIR}/examples/beam/in.beam ${CMAKE_CURRENT_SOURCE_DIR}/reference/beam.txt 0.01)
   set_tests_properties(deck_beam_np${np} PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 300)
 endforeach()
-add_test(NAME deck_beam_stock_plugin
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_deck.sh 1 ${RUNWAYDEM_STOCK_LMP}
-          ${CMAKE_CURRENT_SOURCE_DIR}/decks/plugin_wrapper.in ${CMAKE_CURRENT_SOURCE_DIR}/reference/beam.txt 0.01
-          -var plugin ${CMAKE_BINARY_DIR}/plugins/runwaydemplugin.so
-          -var deck ${CMAKE_SOURCE_DIR}/examples/beam/in.beam)
-set_tests_properties(deck_beam_stock_plugin PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 300)
+if(NOT RUNWAYDEM_SANITIZE)
+  # (an ASan-instrumented plugin cannot load into the uninstrumented stock LAMMPS)
+  add_test(NAME deck_beam_stock_plugin
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_deck.sh 1 ${RUNWAYDEM_STOCK_LMP}
+            ${CMAKE_CURRENT_SOURCE_DIR}/decks/plugin_wrapper.in ${CMAKE_CURRENT_SOURCE_DIR}/reference/beam.txt 0.01
+            -var plugin ${CMAKE_BINARY_DIR}/plugins/runwaydemplugin.so
+            -var deck ${CMAKE_SOURCE_DIR}/examples/beam/in.beam)
+  set_tests_properties(deck_beam_stock_plugin PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 300)
+endif()
 
 # dem-params CLI
 add_test(NAME dem_params_values
