@@ -184,3 +184,8 @@ set_tests_properties(deck_uniaxial PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT
 # fix wall/servo holds the target pressure
 add_test(NAME servo_wall COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_servo.sh ${CMAKE_BINARY_DIR}/lmp ${CMAKE_SOURCE_DIR}/decks)
 set_tests_properties(servo_wall PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
+
+# fuzzing of the readers (libFuzzer + ASan/UBSan, 20 s; skipped without clang)
+add_test(NAME fuzz_readers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh 20)
+set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 2
+  FAIL_REGULAR_EXPRESSION "ERROR: (AddressSanitizer|libFuzzer)|runtime error:|SUMMARY:")
