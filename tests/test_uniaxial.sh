@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # decks/calibration/uniaxial.in on a small cube (768 spheres, 7 cm): it reaches
 # a peak and goes past it (the run ends on the post-peak drop), writes the
-# stress-strain CSV and the picture, and its peak stress and strain at peak
-# match the stored reference (tests/reference/uniaxial.txt, produced by the
+# stress-strain CSV and the picture, its stress and strain at the first bond
+# failure and its largest stress match the stored reference (tests/reference/uniaxial.txt, produced by the
 # deck; regenerate with the command in that file) within 5%.
 #   test_uniaxial.sh <lmp> <decks-dir> <reference>
 set -euo pipefail
@@ -18,9 +18,11 @@ result=$(grep '^RESULT' log_uni | tail -n 1)
 echo "$result"
 status=0
 [ -s uniaxial.csv ] && [ -s uniaxial_final.png ] || { echo "FAIL: uniaxial.csv or the picture missing"; status=1; }
+# the modulus of the rising branch from dem-stress-strain (slope 10-40% of the peak), reported
+"$(dirname "$lmp")/dem-stress-strain" uniaxial.csv --plot curve.png || status=1
 # past the peak: the last stress is below 60% of the peak
 last=$(tail -n 1 uniaxial.csv | awk '{print $2}')
-peak=$(echo "$result" | sed 's/.*fc_Pa=\([-0-9.e+]*\).*/\1/')
+peak=$(echo "$result" | sed 's/.*max_stress_Pa=\([-0-9.e+]*\).*/\1/')
 awk -v l="$last" -v p="$peak" 'BEGIN { printf "peak %.4g Pa, last %.4g Pa\n", p, l; exit !(p > 0 && l < 0.6 * p) }' ||
   { echo "FAIL: the run did not go past the peak"; status=1; }
 while read -r key val; do

@@ -1,0 +1,62 @@
+// dem-stress-strain: peak stress, strain at peak and Young's modulus (slope
+// between 10% and 40% of the peak on the rising branch) of the curves the
+// calibration decks write, with a PNG of the curves. Several files (e.g. a
+// triaxial family) go on one plot.
+
+#include "lammps_io.h"
+#include "plot.h"
+#include "stress_strain.h"
+#include "table.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+using namespace runwaydem::post;
+
+int main(int argc, char **argv)
+{
+  CLI::App app{"dem-stress-strain: peak, strain at peak and modulus of uniaxial/triaxial curves (+ PNG)."};
+  std::vector<std::string> files;
+  std::string xcol = "strain", ycol = "stress_Pa", png, xlabel = "axial strain [-]", ylabel = "stress [MPa]";
+  double lo = 0.1, hi = 0.4;
+  app.add_option("files", files, "curves written by uniaxial.in / triaxial.in")->required()->check(CLI::ExistingFile);
+  app.add_option("--x", xcol, "strain column")->capture_default_str();
+  app.add_option("--y", ycol, "stress column (triaxial: q_Pa)")->capture_default_str();
+  app.add_option("--fit-lo", lo, "lower bound of the modulus fit, fraction of the peak")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--fit-hi", hi, "upper bound of the modulus fit, fraction of the peak")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--plot", png, "PNG of all curves");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (!(hi > lo)) throw InputError("--fit-hi must exceed --fit-lo");
+    std::printf("%-40s %14s %14s %14s %6s\n", "file", "peak_MPa", "strain_at_peak", "modulus_GPa", "points");
+    std::ostringstream gp;
+    gp << "set grid\nset key top left\nset xlabel '" << xlabel << "'\nset ylabel '" << ylabel << "'\nplot ";
+    for (size_t k = 0; k < files.size(); k++) {
+      const Table t = read_time_series(files[k]);
+      const auto s = analyse_curve(t.values(xcol), t.values(ycol), lo, hi);
+      std::printf("%-40s %14.4f %14.6g %14.4f %6d\n", files[k].c_str(), s.peak / 1e6, s.strain_at_peak,
+                  s.modulus / 1e9, s.points_in_fit);
+      gp << (k ? ", " : "") << "'" << files[k] << "' using (column('" << xcol << "')):(column('" << ycol
+         << "')/1e6) with lines lw 2 title '" << files[k] << "'";
+    }
+    gp << "\n";
+    if (!png.empty()) {
+      // gnuplot reads the header names from the last '#' line only with 'columnheader'; map by index instead
+      const Table t0 = read_time_series(files[0]);
+      std::string script = gp.str();
+      const int xi = t0.column(xcol) + 1, yi = t0.column(ycol) + 1;
+      for (const auto &[from, to] : {std::make_pair("(column('" + xcol + "'))", "($" + std::to_string(xi) + ")"),
+                                     std::make_pair("(column('" + ycol + "')/1e6)", "($" + std::to_string(yi) + "/1e6)")}) {
+        for (size_t pos; (pos = script.find(from)) != std::string::npos;) script.replace(pos, from.size(), to);
+      }
+      gnuplot(script, png);
+    }
+  } catch (const InputError &e) {
+    std::cerr << "dem-stress-strain: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
