@@ -26,6 +26,7 @@
 #include "neighbor.h"
 #include "pair.h"
 #include "platform.h"
+#include "respa.h"
 #include "timer.h"
 #include "update.h"
 
@@ -305,7 +306,8 @@ FixProjectile::FixProjectile(LAMMPS *lmp, int narg, char **arg) :
 
 int FixProjectile::setmask()
 {
-  return INITIAL_INTEGRATE | POST_FORCE | FINAL_INTEGRATE | END_OF_STEP;
+  return INITIAL_INTEGRATE | POST_FORCE | FINAL_INTEGRATE | END_OF_STEP | INITIAL_INTEGRATE_RESPA |
+      POST_FORCE_RESPA | FINAL_INTEGRATE_RESPA;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -316,8 +318,11 @@ void FixProjectile::init()
     error->all(FLERR, "Fix projectile requires units si (outputs are in m, m/s, m/s^2, G, N), not {}",
                update->unit_style);
   if (!atom->radius_flag) error->all(FLERR, "Fix projectile requires per-atom radius (atom style sphere or bpm/sphere)");
+  // r-RESPA: the body is integrated with the outer time step and its contact
+  // forces enter the outermost level (particles see them with that step)
+  ilevel_respa = 0;
   if (utils::strmatch(update->integrate_style, "^respa"))
-    error->all(FLERR, "Fix projectile does not support run_style respa");
+    ilevel_respa = dynamic_cast<Respa *>(update->integrate)->nlevels - 1;
   dtv = update->dt;
   dtf = 0.5 * update->dt;
 
@@ -347,10 +352,17 @@ void FixProjectile::reset_dt()
 
 /* ---------------------------------------------------------------------- */
 
-void FixProjectile::setup(int /*vflag*/)
+void FixProjectile::setup(int vflag)
 {
   grid_built = false;
-  post_force(0);
+  if (utils::strmatch(update->integrate_style, "^verlet"))
+    post_force(vflag);
+  else {
+    auto *respa = dynamic_cast<Respa *>(update->integrate);
+    respa->copy_flevel_f(ilevel_respa);
+    post_force_respa(vflag, ilevel_respa, 0);
+    respa->copy_f_flevel(ilevel_respa);
+  }
   if (dof == 6) MathExtra::mq_to_omega(angmom, quat, inertia, omega);
 }
 
@@ -399,6 +411,23 @@ void FixProjectile::initial_integrate(int /*vflag*/)
     MathExtra::richardson(quat, angmom, omega, inertia, 0.5 * dtv);
     update_axis();
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixProjectile::initial_integrate_respa(int vflag, int ilevel, int /*iloop*/)
+{
+  if (ilevel == ilevel_respa) initial_integrate(vflag);
+}
+
+void FixProjectile::post_force_respa(int vflag, int ilevel, int /*iloop*/)
+{
+  if (ilevel == ilevel_respa) post_force(vflag);
+}
+
+void FixProjectile::final_integrate_respa(int ilevel, int /*iloop*/)
+{
+  if (ilevel == ilevel_respa) final_integrate();
 }
 
 /* ---------------------------------------------------------------------- */

@@ -30,6 +30,9 @@ class FixProjectile : public Fix {
   void initial_integrate(int) override;
   void post_force(int) override;
   void final_integrate() override;
+  void initial_integrate_respa(int, int, int) override;
+  void post_force_respa(int, int, int) override;
+  void final_integrate_respa(int, int) override;
   void end_of_step() override;
   void post_run() override;
   void reset_dt() override;
@@ -38,6 +41,9 @@ class FixProjectile : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
   void *extract(const char *, int &) override;
+
+ private:
+  int ilevel_respa = 0;    // r-RESPA: the body moves and its contact forces act at the outermost level
 
  private:
   enum RefPoint { TIP = 0, COM = 1, TAIL = 2 };

@@ -15,8 +15,10 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "group.h"
+#include "respa.h"
 #include "update.h"
 
 #include <cmath>
@@ -136,12 +138,26 @@ int FixWallServo::modify_param(int narg, char **arg)
 
 int FixWallServo::setmask()
 {
-  return POST_FORCE | END_OF_STEP;
+  return POST_FORCE | POST_FORCE_RESPA | END_OF_STEP;
 }
 
 void FixWallServo::init()
 {
   if (!atom->radius_flag) error->all(FLERR, "Fix wall/servo requires per-atom radius (atom style sphere or bpm/sphere)");
+  static const char *names[NFACE] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+  for (int k = 0; k < NFACE; k++)
+    if (mode[k] != OFF && domain->periodicity[k / 2])
+      error->all(FLERR, "Fix wall/servo: face {} is on the periodic dimension {}; make it off or the boundary non-periodic",
+                 names[k], "xyz"[k / 2]);
+  // r-RESPA: wall forces enter the outermost level
+  ilevel_respa = 0;
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    ilevel_respa = dynamic_cast<Respa *>(update->integrate)->nlevels - 1;
+}
+
+void FixWallServo::post_force_respa(int vflag, int ilevel, int /*iloop*/)
+{
+  if (ilevel == ilevel_respa) post_force(vflag);
 }
 
 /* ----------------------------------------------------------------------
@@ -165,8 +181,8 @@ void FixWallServo::init_positions()
   MPI_Allreduce(hi, ghi, 3, MPI_DOUBLE, MPI_MAX, world);
   if (glo[0] > ghi[0]) error->all(FLERR, "Fix wall/servo: group {} has no atoms", group->names[igroup]);
   for (int d = 0; d < 3; d++) {
-    pos[2 * d] = glo[d];
-    pos[2 * d + 1] = ghi[d];
+    pos[2 * d] = domain->periodicity[d] ? domain->boxlo[d] : glo[d];
+    pos[2 * d + 1] = domain->periodicity[d] ? domain->boxhi[d] : ghi[d];
   }
   pos_set = 1;
 }
@@ -174,7 +190,14 @@ void FixWallServo::init_positions()
 void FixWallServo::setup(int vflag)
 {
   if (!pos_set) init_positions();
-  post_force(vflag);
+  if (utils::strmatch(update->integrate_style, "^verlet"))
+    post_force(vflag);
+  else {
+    auto *respa = dynamic_cast<Respa *>(update->integrate);
+    respa->copy_flevel_f(ilevel_respa);
+    post_force_respa(vflag, ilevel_respa, 0);
+    respa->copy_f_flevel(ilevel_respa);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -230,8 +253,14 @@ void FixWallServo::post_force(int /*vflag*/)
   double all[2 * NFACE], ext[6];
   MPI_Allreduce(local, all, 2 * NFACE, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(ext_local, ext, 6, MPI_DOUBLE, MPI_MAX, world);
-  // faces that are off follow the group's bounds, so areas use the real extent
+  // faces that are off follow the group's bounds, so areas use the real extent;
+  // across a periodic dimension the specimen spans the box
   for (int d = 0; d < 3; d++) {
+    if (domain->periodicity[d]) {
+      pos[2 * d] = domain->boxlo[d];
+      pos[2 * d + 1] = domain->boxhi[d];
+      continue;
+    }
     if (mode[2 * d] == OFF) pos[2 * d] = -ext[2 * d];
     if (mode[2 * d + 1] == OFF) pos[2 * d + 1] = ext[2 * d + 1];
   }

@@ -27,6 +27,7 @@ class FixWallServo : public Fix {
   void init() override;
   void setup(int) override;
   void post_force(int) override;
+  void post_force_respa(int, int, int) override;
   void end_of_step() override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
@@ -34,6 +35,7 @@ class FixWallServo : public Fix {
   int modify_param(int, char **) override;
 
  private:
+  int ilevel_respa = 0;    // r-RESPA: wall forces act at the outermost level
   int mode[NFACE];
   double vel[NFACE];      // VELOCITY: wall velocity along the axis [m/s]
   double pos[NFACE];      // wall positions

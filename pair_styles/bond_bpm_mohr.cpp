@@ -582,6 +582,9 @@ void BondBPMMohr::pack_fs(int n, int, int)
 void BondBPMMohr::write_restart(FILE *fp)
 {
   BondBPM::write_restart(fp);
+  // BondBPM keeps only overlay/pair; without break_flag a restarted 'break no'
+  // bond would break again (and refuse newton bond on)
+  fwrite(&break_flag, sizeof(int), 1, fp);
   const int nt = atom->nbondtypes;
   fwrite(&mode[1], sizeof(int), nt, fp);
   for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat})
@@ -597,6 +600,7 @@ void BondBPMMohr::read_restart(FILE *fp)
   allocate();
   const int nt = atom->nbondtypes;
   if (comm->me == 0) {
+    utils::sfread(FLERR, &break_flag, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &mode[1], sizeof(int), nt, fp, nullptr, error);
     for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat})
       utils::sfread(FLERR, &a[1], sizeof(double), nt, fp, nullptr, error);
@@ -604,6 +608,7 @@ void BondBPMMohr::read_restart(FILE *fp)
   } else {
     nbroken_local[0] = nbroken_local[1] = nbroken_local[2] = 0.0;
   }
+  MPI_Bcast(&break_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&mode[1], nt, MPI_INT, 0, world);
   for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat})
     MPI_Bcast(&a[1], nt, MPI_DOUBLE, 0, world);
@@ -616,10 +621,10 @@ void BondBPMMohr::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->nbondtypes; i++) {
     if (mode[i] == MACRO)
-      fprintf(fp, "%d macro %.15g %.15g %.15g %.15g %.15g damp %g %g\n", i, E[i], nu[i], ft[i],
+      fprintf(fp, "%d macro %.15g %.15g %.15g %.15g %.15g damp %.15g %.15g\n", i, E[i], nu[i], ft[i],
               fc[i], mu[i], betan[i], betat[i]);
     else
-      fprintf(fp, "%d micro %.15g %.15g %.15g %.15g %.15g damp %g %g\n", i, kn[i], ks[i], xb[i],
+      fprintf(fp, "%d micro %.15g %.15g %.15g %.15g %.15g damp %.15g %.15g\n", i, kn[i], ks[i], xb[i],
               fs0[i], mup[i], betan[i], betat[i]);
   }
 }

@@ -17,9 +17,11 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix_dummy.h"
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "update.h"
 
@@ -41,6 +43,30 @@ PairMohrContact::PairMohrContact(LAMMPS *lmp) :
   kn = kt = gamman = gammat = xmu = 0.0;
   dampflag = 0;
   limit_damping = 0;
+
+  // The contact history lives in fix NEIGH_HISTORY_HH<instance_me>, and a
+  // restart file hands it back only to a fix of the same ID. The base class
+  // numbers instances by every Pair ever created in the process, so a deck
+  // that defined another pair style first (pair_style zero for create_bonds,
+  // a packing stage) wrote HH1 and its restart, which builds this pair first,
+  // looked for HH0: the history was silently dropped. Number the instances of
+  // this style within this LAMMPS instance instead (hybrid sub-styles count
+  // up), far above the process counter.
+  const std::string old_dummy = "NEIGH_HISTORY_HH_DUMMY" + std::to_string(instance_me);
+  int nmine = 0;
+  for (const auto &fix : modify->get_fix_list()) {
+    const std::string id = fix->id;
+    for (const std::string prefix : {"NEIGH_HISTORY_HH_DUMMY", "NEIGH_HISTORY_HH"}) {
+      if (id.compare(0, prefix.size(), prefix) != 0) continue;
+      const std::string num = id.substr(prefix.size());
+      if (utils::is_integer(num) && std::stol(num) >= 9000000) nmine++;
+      break;
+    }
+  }
+  modify->delete_fix(old_dummy);
+  instance_me = 9000000 + nmine;
+  fix_dummy = dynamic_cast<FixDummy *>(
+      modify->add_fix("NEIGH_HISTORY_HH_DUMMY" + std::to_string(instance_me) + " all DUMMY"));
 }
 
 /* ---------------------------------------------------------------------- */

@@ -78,15 +78,25 @@ int main(int argc, char **argv)
   if (const char *old = std::getenv("LAMMPS_PLUGIN_PATH"); old && *old) path += ":" + std::string(old);
   ::setenv("LAMMPS_PLUGIN_PATH", path.c_str(), 1);
 
+  // RUNWAYDEM_DELETE_ON_ERROR=1: after a deck's ERROR, delete the LAMMPS
+  // instance before exiting (as the library interface's lammps_close does),
+  // so a leak checker sees what the error path itself leaves allocated
+  // (tests/mutate/mutate_decks.py sets it under AddressSanitizer). Off by
+  // default: the stock driver exits without deleting.
+  const char *del = std::getenv("RUNWAYDEM_DELETE_ON_ERROR");
+  const bool delete_on_error = del && std::string(del) == "1";
   int rc = 0;
+  LAMMPS_NS::LAMMPS *lammps = nullptr;
   try {
-    auto *lammps = new LAMMPS_NS::LAMMPS(argc, argv, comm);
+    lammps = new LAMMPS_NS::LAMMPS(argc, argv, comm);
     lammps->input->file();
     delete lammps;
+    lammps = nullptr;
   } catch (LAMMPS_NS::LAMMPSAbortException &ae) {
     MPI_Abort(ae.get_universe(), 1);
   } catch (LAMMPS_NS::LAMMPSException &) {
     rc = 1;
+    if (delete_on_error) delete lammps;
   } catch (std::bad_alloc &e) {
     std::fprintf(stderr, "C++ memory allocation failed: %s\n", e.what());
     MPI_Abort(comm, 1);

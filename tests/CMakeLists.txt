@@ -103,6 +103,12 @@ foreach(np 1 2)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.sh ${np} ${CMAKE_BINARY_DIR}/lmp ${CMAKE_CURRENT_SOURCE_DIR}/decks)
   set_tests_properties(restart_continuation_np${np} PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
 endforeach()
+# the same when another pair style was defined first (the contact-history fix ID
+# must not depend on how many pair styles the writing run created)
+add_test(NAME restart_after_other_pair
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.sh 1 ${CMAKE_BINARY_DIR}/lmp ${CMAKE_CURRENT_SOURCE_DIR}/decks
+          -var prepair zero)
+set_tests_properties(restart_after_other_pair PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
 
 # energy conservation of the elastic bonded model (Ks = 0) and drift with shear springs
 add_test(NAME energy_conservation
@@ -240,3 +246,6 @@ foreach(deck ${_crashers})
            ${CMAKE_BINARY_DIR}/lmp ${CMAKE_CURRENT_BINARY_DIR} ${deck})
   set_tests_properties(crasher_${name} PROPERTIES ENVIRONMENT "${_deck_env}" PASS_REGULAR_EXPRESSION "ERROR: (.|\n)*exit=1\n")
 endforeach()
+
+# LAMMPS's own force-style testers on YAML references of the project's styles
+add_subdirectory(force-styles)

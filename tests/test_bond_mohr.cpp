@@ -60,6 +60,19 @@ TEST_F(BondMohrTest, TensileForceAtGivenStretch)
   EXPECT_NEAR(fy(1), 0.0, 1e-12);
   // stored energy 0.5 Kn Xn^2
   EXPECT_NEAR(lmp->force->bond->energy, 0.5 * KN * xn * xn, 1e-9 * KN * xn * xn);
+  // single(): the same force (fforce * del on atom 1, del = x1 - x2 = -(D + xn)),
+  // energy and Mohr-Coulomb strength Fs_max = Fs0 - mu_p Kn Xn (Eq. 5) in svector.
+  // (LAMMPS's tester cannot check single() of BPM bonds: bond-bpm_mohr.yaml.)
+  {
+    const int i = local(1), j = local(2);
+    const double r = D + xn;
+    double fforce = 0.0;
+    const double e = lmp->force->bond->single(1, r * r, i, j, fforce);
+    EXPECT_NEAR(fforce * -r, fx(1), 1e-9 * KN * xn);
+    EXPECT_NEAR(e, 0.5 * KN * xn * xn, 1e-9 * KN * xn * xn);
+    EXPECT_NEAR(lmp->force->bond->svector[0], D, 1e-15);
+    EXPECT_NEAR(lmp->force->bond->svector[2], FS0 - MUP * KN * xn, 1e-9 * FS0);
+  }
   // compression by the same spring
   command("displace_atoms two move " + fmtd(-2 * xn) + " 0 0 units box");
   command("run 0");

@@ -131,13 +131,31 @@ TEST_F(FixProjectileTest, BadKeywords)
   TEST_FAILURE("length is required", command("fix p all projectile caliber 0.076 tip 0 0 0 nose flat mass 1"));
 }
 
+TEST_F(FixProjectileTest, RespaOuterLevelMatchesVerlet)
+{
+  // the collision of MomentumConservedInFreeCollision under run_style respa with
+  // one inner step per outer step: the body moves and pushes at the outer level,
+  // so the result equals the Verlet run to round-off
+  auto collide = [&](const std::string &run_style) {
+    box();
+    commands({"create_atoms 1 single 0.003 0 -0.03", "set atom 1 diameter 0.02", "set atom 1 mass 0.5",
+              "fix nve all nve/sphere", run_style,
+              "fix p all projectile nose ogive 2.0 caliber 0.03 length 0.15 mass 1.0 tip 0 0 0 "
+              "dir 0 0 -1 vel 20 kn 1e6 damp 0.2",
+              "timestep 1e-6", "run 4000"});
+    const double v = out(5), vz = lmp->atom->v[local(1)][2];
+    command("clear");
+    return std::make_pair(v, vz);
+  };
+  const auto verlet = collide("run_style verlet");
+  const auto respa = collide("run_style respa 2 1");
+  EXPECT_LT(verlet.first, 20.0 - 1.0) << "no collision happened";
+  EXPECT_NEAR(respa.first, verlet.first, 1e-9 * 20.0);
+  EXPECT_NEAR(respa.second, verlet.second, 1e-9 * 20.0);
+}
+
 TEST_F(FixProjectileTest, InitChecks)
 {
-  box();
-  commands({"create_atoms 1 single 0 0 -0.2", "set type 1 diameter 0.02", "set type 1 density 2400",
-            "fix p all projectile nose flat caliber 0.1 length 0.2 mass 1 tip 0 0 0", "run_style respa 2 2"});
-  TEST_FAILURE("does not support run_style respa", command("run 0"));
-  command("clear");
   commands({"units metal", "atom_style sphere", "boundary f f f", "region box block -1 1 -1 1 -1 1",
             "create_box 1 box", "create_atoms 1 single 0 0 -0.5", "pair_style zero 1.0", "pair_coeff * *",
             "fix p all projectile nose flat caliber 0.1 length 0.2 mass 1 tip 0 0 0 kn 1e5"});
@@ -259,4 +277,9 @@ TEST_F(FixProjectileTest, WallServoBadInput)
             "create_atoms 1 single 0 0 0", "mass 1 1", "pair_style zero 1.0", "pair_coeff * *",
             "fix w all wall/servo kn 1e6 face zlo fixed"});
   TEST_FAILURE("requires per-atom radius", command("run 0"));
+  command("clear");
+  commands({"units si", "atom_style sphere", "boundary p f f", "region box block -1 1 -1 1 -1 1", "create_box 1 box",
+            "create_atoms 1 single 0 0 0", "pair_style zero 1.0", "pair_coeff * *",
+            "fix w all wall/servo kn 1e6 face xhi fixed"});
+  TEST_FAILURE("face xhi is on the periodic dimension x; make it off or the boundary non-periodic", command("run 0"));
 }

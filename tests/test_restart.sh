@@ -3,18 +3,23 @@
 # `restart` output) and continued from it matches the uninterrupted run (positions, velocities, spins to 1e-9 of each column's scale; broken-bond
 # counts by mode, bond and pair energies equal), so the bond history (r0, Xs),
 # the contact history and the broken-bond counters survive the restart.
-#   test_restart.sh <np> <lmp> <deck-dir>
+#   test_restart.sh <np> <lmp> <deck-dir> [extra -var arguments of the writing runs]
 set -euo pipefail
 np=$1 lmp=$2 decks=$3
+shift 3
+extra=("$@")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-mpirun -np "$np" "$lmp" -in "$decks/restart_build.in" -screen none -log log_full -var mode full || { tail -20 log_full; exit 1; }
-mpirun -np "$np" "$lmp" -in "$decks/restart_build.in" -screen none -log log_half -var mode half || { tail -20 log_half; exit 1; }
+mpirun -np "$np" "$lmp" -in "$decks/restart_build.in" -screen none -log log_full -var mode full "${extra[@]}" || { tail -20 log_full; exit 1; }
+mpirun -np "$np" "$lmp" -in "$decks/restart_build.in" -screen none -log log_half -var mode half "${extra[@]}" || { tail -20 log_half; exit 1; }
 [ -s half.100.restart ] || { echo "FAIL: no restart file half.100.restart"; exit 1; }
 mpirun -np "$np" "$lmp" -in "$decks/restart_continue.in" -screen none -log log_cont || { tail -20 log_cont; exit 1; }
 full=$(grep '^RESULT' log_full | tail -n 1)
 cont=$(grep '^RESULT' log_cont | tail -n 1)
+if grep -q 'Unused restart file' log_cont; then
+  echo "FAIL: the restart left fix data unused (history dropped):"; grep -A1 'Unused restart file' log_cont; exit 1
+fi
 echo "uninterrupted: $full"
 echo "restarted:     $cont"
 status=0

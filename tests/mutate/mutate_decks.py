@@ -16,8 +16,14 @@ lengths). Outcomes:
 Writes OUT/results.csv (case, deck, file, mutation, outcome, seconds,
 message) and prints the counts; exit status 1 when any case crashed or hung.
 Crashing inputs are kept in OUT/crashers/ as regression cases. With an
-AddressSanitizer build (scripts/test-sanitize.sh) pass its lmp: a leak or a
-memory error then ends in a non-zero exit with an ASan report, counted as crash.
+AddressSanitizer build (scripts/test-sanitize.sh) pass its lmp: a memory error
+then ends with an ASan report, counted as crash. Leaks (LeakSanitizer, on by
+default with ASan; the driver deletes the LAMMPS instance after an ERROR,
+RUNWAYDEM_DELETE_ON_ERROR=1, so error paths are checked too) are split by the
+allocation stack: a leak with a frame in the project's sources counts as
+outcome 'leak' (a failure) unless LAMMPS's Input::execute_command made the
+object (a command whose command() threw: LAMMPS never deletes it); the rest
+are LAMMPS's own, listed in the leak_lammps_bytes column.
 """
 import argparse, csv, os, random, re, shutil, subprocess, sys, tempfile, time
 
@@ -74,6 +80,41 @@ def mutate(lines, rng):
         toks = toks[:-1]
     return lines[:i] + [' '.join(toks) + '\n'] + lines[i + 1:], desc
 
+LEAK_HEAD = re.compile(r'^(Direct|Indirect) leak of (\d+) byte')
+
+def leaks(text):
+    """(project bytes, LAMMPS-only bytes, first project leak's frames) of a LeakSanitizer report."""
+    proj = lmp = 0
+    first = ''
+    block, size = [], 0
+    def close():
+        nonlocal proj, lmp, first
+        if not block:
+            return
+        frames = [l for l in block if re.match(r'\s*#\d+ ', l)]
+        ours = [l for l in frames if ROOT in l or 'runwaydemplugin' in l]
+        # an object LAMMPS's input loop created and never deleted after the command threw
+        by_input = any('Input::execute_command' in l for l in frames[:6])
+        if ours and not by_input:
+            proj += size
+            if not first:
+                first = ' | '.join(l.strip() for l in frames[:6])
+        else:
+            lmp += size
+    for line in text.splitlines():
+        m = LEAK_HEAD.match(line.strip())
+        if m:
+            close()
+            block, size = [line], int(m.group(2))
+        elif block and (line.strip().startswith('#') or not line.strip()):
+            if line.strip():
+                block.append(line)
+        elif block:
+            close()
+            block = []
+    close()
+    return proj, lmp, first
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--lmp', default=os.path.join(ROOT, 'build', 'lmp'))
@@ -93,7 +134,7 @@ def main():
     os.makedirs(os.path.join(a.out, 'crashers'))
     rng = random.Random(a.seed)
     scratch = tempfile.mkdtemp(prefix='mutate_')
-    env = dict(os.environ, OMP_NUM_THREADS='1')
+    env = dict(os.environ, OMP_NUM_THREADS='1', RUNWAYDEM_DELETE_ON_ERROR='1')
     # shared inputs: a tiny runway packing and a 7 cm cube, made once by the unmutated decks
     pack, cube = os.path.join(scratch, 'tiny.data'), os.path.join(scratch, 'cube.data')
     subprocess.run([a.lmp, '-in', os.path.join(ROOT, 'decks/runway/runway.in'), '-var', 'decks',
@@ -104,7 +145,8 @@ def main():
                     '-var', 'lz', '0.07', '-var', 'ncompact', '3000', '-var', 'nrelax', '1000', '-var', 'out', cube,
                     '-screen', 'none', '-log', 'none'], cwd=scratch, env=env, check=True)
     table = decks(pack)
-    counts = {'error': 0, 'ran': 0, 'crash': 0, 'hang': 0}
+    counts = {'error': 0, 'ran': 0, 'crash': 0, 'hang': 0, 'leak': 0}
+    lammps_leak_runs = 0
     rows = []
     t_all = time.time()
     for case in range(a.n):
@@ -134,19 +176,29 @@ def main():
             with open(os.path.join(work, 'log.lammps'), errors='replace') as f:
                 log = f.read()
         text = out + log
-        errs = [l for l in text.splitlines() if 'ERROR' in l and not l.lstrip().startswith(('if ', 'print '))]
+        errs = [l for l in text.splitlines() if 'ERROR' in l and not l.lstrip().startswith(('if ', 'print '))
+                and 'LeakSanitizer' not in l]
+        leak_proj, leak_lmp, leak_where = leaks(out)
+        lammps_leak_runs += 1 if leak_lmp else 0
+        asan_error = 'ERROR: AddressSanitizer' in text or 'runtime error:' in text
+        lammps_errs = [l for l in errs if 'AddressSanitizer' not in l]
         if rc is None:
             outcome = 'hang'
-        elif rc == 0:
-            outcome = 'ran'
-        elif rc < 0 or rc >= 128 or not errs or 'AddressSanitizer' in text or 'LeakSanitizer' in text:
+        elif asan_error or (rc != 0 and not lammps_errs and not (leak_proj or leak_lmp)) or rc < 0 or rc >= 128:
             outcome = 'crash'
+        elif leak_proj:
+            outcome = 'leak'
+        elif not lammps_errs:
+            outcome = 'ran'    # exit 0, or LeakSanitizer's exit status for LAMMPS-only leaks
         else:
             outcome = 'error'
+        errs = lammps_errs
         counts[outcome] += 1
         msg = errs[0].strip()[:160] if errs else ''
-        rows.append([case, name, target, desc, outcome, f'{dt:.2f}', msg])
-        if outcome in ('crash', 'hang'):
+        if leak_where:
+            msg = (msg + ' / LEAK ' + leak_where)[:400]
+        rows.append([case, name, target, desc, outcome, f'{dt:.2f}', leak_proj, leak_lmp, msg])
+        if outcome in ('crash', 'hang', 'leak'):
             keep = os.path.join(a.out, 'crashers', f'case{case}')
             shutil.copytree(work, keep, ignore=shutil.ignore_patterns('*.data', '*.dump'))
             print(f'mutate_decks: case {case} ({name}, {target}, {desc}): {outcome.upper()} rc={rc}', flush=True)
@@ -155,12 +207,14 @@ def main():
             print(f'mutate_decks: {case + 1}/{a.n} done ({time.time() - t_all:.0f} s): {counts}', flush=True)
     with open(os.path.join(a.out, 'results.csv'), 'w', newline='') as f:
         w = csv.writer(f)
-        w.writerow(['case', 'deck', 'file', 'mutation', 'outcome', 'seconds', 'message'])
+        w.writerow(['case', 'deck', 'file', 'mutation', 'outcome', 'seconds', 'leak_project_bytes',
+                    'leak_lammps_bytes', 'message'])
         w.writerows(rows)
     shutil.rmtree(scratch, ignore_errors=True)
     print(f'mutate_decks: {a.n} mutated decks: {counts["error"]} clean ERROR, {counts["ran"]} ran, '
-          f'{counts["crash"]} crashed, {counts["hang"]} hung -> {a.out}/results.csv')
-    return 1 if counts['crash'] or counts['hang'] else 0
+          f'{counts["crash"]} crashed, {counts["hang"]} hung, {counts["leak"]} leaked in project code '
+          f'({lammps_leak_runs} runs with leaks inside LAMMPS only) -> {a.out}/results.csv')
+    return 1 if counts['crash'] or counts['hang'] or counts['leak'] else 0
 
 if __name__ == '__main__':
     sys.exit(main())
