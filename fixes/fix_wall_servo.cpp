@@ -8,7 +8,8 @@
    bounds). Servo (the PFC scheme): each step a servo face moves inward by
        dx = gain * (target - stress) * A / (kn * max(N_contacts, 1)),
    limited to vmax * dt, i.e. gain x the displacement that would cancel the
-   stress error through its contacts.
+   stress error through its contacts. The target may be an equal-style
+   variable (a ramp keeps all servo faces at the same stress while it rises).
 ------------------------------------------------------------------------- */
 
 #include "fix_wall_servo.h"
@@ -18,6 +19,9 @@
 #include "domain.h"
 #include "error.h"
 #include "group.h"
+#include "input.h"
+#include "modify.h"
+#include "variable.h"
 #include "respa.h"
 #include "update.h"
 
@@ -36,7 +40,7 @@ FixWallServo::FixWallServo(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), pos_set(0), kn(-1.0), target(0.0), gain(0.5), vmax(1.0)
 {
   vector_flag = 1;
-  size_vector = 2 * NFACE + 1;
+  size_vector = 3 * NFACE + 1;
   global_freq = 1;
   extvector = 0;
   restart_global = 1;
@@ -59,8 +63,12 @@ FixWallServo::FixWallServo(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (kw == "pressure") {
       need(1, "pressure");
-      target = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (target < 0.0) error->all(FLERR, "Illegal fix wall/servo command: pressure {} must be >= 0", target);
+      if (utils::strmatch(arg[iarg + 1], "^v_")) {
+        pvar = arg[iarg + 1] + 2;
+      } else {
+        target = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        if (target < 0.0) error->all(FLERR, "Illegal fix wall/servo command: pressure {} must be >= 0", target);
+      }
       have_target = true;
       iarg += 2;
     } else if (kw == "gain") {
@@ -149,6 +157,13 @@ void FixWallServo::init()
     if (mode[k] != OFF && domain->periodicity[k / 2])
       error->all(FLERR, "Fix wall/servo: face {} is on the periodic dimension {}; make it off or the boundary non-periodic",
                  names[k], "xyz"[k / 2]);
+  if (!pvar.empty()) {
+    ivar = input->variable->find(pvar.c_str());
+    if (ivar < 0) error->all(FLERR, "Fix wall/servo: pressure variable {} does not exist", pvar);
+    if (!input->variable->equalstyle(ivar))
+      error->all(FLERR, "Fix wall/servo: pressure variable {} is not equal-style", pvar);
+    update_target();
+  }
   // r-RESPA: wall forces enter the outermost level
   ilevel_respa = 0;
   if (utils::strmatch(update->integrate_style, "^respa"))
@@ -275,8 +290,18 @@ void FixWallServo::post_force(int /*vflag*/)
    move the walls: velocity faces by v dt, servo faces towards the target
 ------------------------------------------------------------------------- */
 
+void FixWallServo::update_target()
+{
+  modify->clearstep_compute();
+  target = input->variable->compute_equal(ivar);
+  modify->addstep_compute(update->ntimestep + 1);
+  if (!(target >= 0.0))
+    error->all(FLERR, "Fix wall/servo: pressure variable {} gave {} (must be >= 0)", pvar, target);
+}
+
 void FixWallServo::end_of_step()
 {
+  if (ivar >= 0) update_target();
   const double dt = update->dt;
   for (int k = 0; k < NFACE; k++) {
     const double inward = (k % 2 == 0) ? 1.0 : -1.0;
@@ -293,13 +318,14 @@ void FixWallServo::end_of_step()
 
 /* ----------------------------------------------------------------------
    [1-6] stress on xlo..zhi, [7-12] wall positions, [13] mean stress of the
-   servo faces
+   servo faces, [14-19] number of spheres touching each wall
 ------------------------------------------------------------------------- */
 
 double FixWallServo::compute_vector(int n)
 {
   if (n < NFACE) return stress[n];
   if (n < 2 * NFACE) return pos[n - NFACE];
+  if (n > 2 * NFACE) return ncontact[n - 2 * NFACE - 1];
   double s = 0.0;
   int c = 0;
   for (int k = 0; k < NFACE; k++)

@@ -15,6 +15,8 @@ FixStyle(wall/servo,FixWallServo);
 
 #include "fix.h"
 
+#include <string>
+
 namespace LAMMPS_NS {
 
 class FixWallServo : public Fix {
@@ -41,11 +43,14 @@ class FixWallServo : public Fix {
   double pos[NFACE];      // wall positions
   int pos_set;            // positions initialised (from the group bounds or restart)
   double kn, target, gain, vmax;
+  std::string pvar;       // pressure v_name: equal-style variable, evaluated every step
+  int ivar = -1;
   double force[NFACE];    // compressive normal force on each wall [N]
   double stress[NFACE];   // force / current face area [Pa]
   double ncontact[NFACE];
 
   void init_positions();
+  void update_target();
   int parse_face(int narg, char **arg, int iarg);
   double area(int face) const;
 };

@@ -16,6 +16,7 @@
 #include <mpi.h>
 
 #include <climits>
+#include <dlfcn.h>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -85,6 +86,9 @@ int main(int argc, char **argv)
   // default: the stock driver exits without deleting.
   const char *del = std::getenv("RUNWAYDEM_DELETE_ON_ERROR");
   const bool delete_on_error = del && std::string(del) == "1";
+  // ... and keep the plugin mapped to the end (LAMMPS unloads it with the
+  // instance), so a leak report can still name the plugin's frames
+  if (delete_on_error) ::dlopen((dir + "/runwaydemplugin.so").c_str(), RTLD_NOW | RTLD_GLOBAL | RTLD_NODELETE);
   int rc = 0;
   LAMMPS_NS::LAMMPS *lammps = nullptr;
   try {

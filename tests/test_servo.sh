@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
-# fix wall/servo holds a given pressure within 2% on a small specimen: the
-# isotropic stage of decks/calibration/triaxial.in on a 768-sphere cube with
-# unbreakable bonds, 1 MPa on all six walls.
+# fix wall/servo holds a given pressure within 2% on a small specimen
+# (decks/calibration/triaxial.in on a 768-sphere cube with flat faces,
+# unbreakable bonds, 1 MPa): after the isotropic ramp on all six walls, and on
+# the four lateral walls during axial loading to 1e-3 strain. Also: the axial
+# response of the elastic specimen has the secant modulus of the same
+# specimen's uniaxial test within 10% (the load is carried by the platens, not
+# by the compliance of wall contacts, which made it 30x too soft before).
 #   test_servo.sh <lmp> <decks-dir>
 set -euo pipefail
 lmp=$1 decks=$2
@@ -9,8 +13,25 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 "$lmp" -in "$decks/prep/pack.in" -var lx 0.07 -var ly 0.07 -var lz 0.07 -var ncompact 6000 -var nrelax 2000 \
-  -var out cube.data -screen none -log log_pack
-"$lmp" -in "$decks/calibration/triaxial.in" -var data cube.data -var params "$decks/calibration/concrete.params" \
-  -var pconf 1e6 -var breakable no -var nconf 8000 -var vservo 0.2 -var strain_max 0 -screen none -log log_tri
-dev=$(grep '^RESULT' log_tri | tail -n 1 | sed 's/.*confinement_deviation=\([-0-9.e+]*\).*/\1/')
-awk -v d="$dev" 'BEGIN { printf "worst wall stress off the target by %.3g (limit 0.02)\n", d; exit !(d >= 0 && d < 0.02) }'
+  -var faces flat -var out cube.data -screen none -log log_pack
+grep -q 'spheres touch' log_pack || { echo "FAIL: pack.in did not seat the faces"; tail -5 log_pack; exit 1; }
+grep 'spheres touch' log_pack | grep -v '^print\|^ *"' | tail -n 1
+"$lmp" -in "$decks/calibration/triaxial.in" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" \
+  -var pconf 1e6 -var breakable no -var nramp 10000 -var nconf 2000 -var strain_max 0.001 -var rate 0.02 \
+  -screen none -log log_tri
+res=$(grep '^RESULT' log_tri | tail -n 1)
+echo "$res"
+dev=$(echo "$res" | sed 's/.*confinement_deviation=\([-0-9.e+]*\).*/\1/')
+lat=$(echo "$res" | sed 's/.*max_lateral_deviation=\([-0-9.e+]*\).*/\1/')
+status=0
+awk -v d="$dev" 'BEGIN { printf "after the ramp: worst wall stress off the target by %.3g (limit 0.02)\n", d; exit !(d >= 0 && d < 0.02) }' || status=1
+awk -v d="$lat" 'BEGIN { printf "during loading: worst lateral wall off the target by %.3g (limit 0.02)\n", d; exit !(d >= 0 && d < 0.02) }' || status=1
+# secant moduli: triaxial q / strain at the last sample (1e-3, elastic) and
+# uniaxial stress / strain at 2e-4 strain (before any bond breaks)
+"$lmp" -in "$decks/calibration/uniaxial.in" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" \
+  -var image no -var rate 0.02 -var nmax 20000 -screen none -log log_uni
+Eu=$(awk 'NR > 1 && $1 <= 2e-4 { e = $1; s = $2 } END { printf "%.6g", s / e }' uniaxial.csv)
+awk -v Eu="$Eu" 'NR > 1 { e = $1; q = $3 } END { E = q / e;
+     printf "secant modulus: triaxial %.4g GPa at strain %.2e, uniaxial %.4g GPa (limit 10%%)\n", E / 1e9, e, Eu / 1e9;
+     d = (E - Eu) / Eu; if (d < 0) d = -d; exit !(d < 0.1) }' triaxial.csv || status=1
+exit $status

@@ -27,7 +27,9 @@ CurveSummary analyse_curve(const std::vector<double> &strain, const std::vector<
     for (double x : stress) gmax = std::max(gmax, x);
     for (size_t k = 1; k < stress.size(); k++) {
       run = std::max(run, stress[k - 1]);
-      const bool failing = broken.empty() ? run > 0.05 * gmax : broken[k] > broken[k - 1];
+      // only past half the largest stress: on the rising branch a coarsely
+      // sampled curve (triaxial.in) rises by more than `burst` between samples
+      const bool failing = run > 0.5 * gmax && (broken.empty() || broken[k] > broken[k - 1]);
       if (failing && run > 0.0 && stress[k] - stress[k - 1] > burst * run) {
         kmax = k;
         s.burst_strain = strain[k];
