@@ -6,7 +6,7 @@
 # skipped, what the system exercises) is carried over. Review `git diff`.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=${1:-$here/../../build}
+build=$(cd "${1:-$here/../../build}" 2>/dev/null && pwd) || { echo "regenerate.sh: no build folder ${1:-}" >&2; exit 2; }
 shift || true
 [ -d "$build/tests/force-styles" ] || { echo "regenerate.sh: no testers in $build/tests/force-styles (build first)" >&2; exit 2; }
 export LAMMPS_PLUGIN_PATH=$build/plugins
