@@ -34,4 +34,17 @@ Eu=$(awk 'NR > 1 && $1 <= 2e-4 { e = $1; s = $2 } END { printf "%.6g", s / e }' 
 awk -v Eu="$Eu" 'NR > 1 { e = $1; q = $3 } END { E = q / e;
      printf "secant modulus: triaxial %.4g GPa at strain %.2e, uniaxial %.4g GPa (limit 10%%)\n", E / 1e9, e, Eu / 1e9;
      d = (E - Eu) / Eu; if (d < 0) d = -d; exit !(d < 0.1) }' triaxial.csv || status=1
+# refusals of the decks' new options, each with its message
+refuse() {  # refuse <expected message> <lmp arguments...>
+  local msg=$1; shift
+  if "$lmp" "$@" -screen none -log log_refuse > out_refuse 2>&1; then echo "FAIL: accepted: $*"; status=1; return; fi
+  grep -q -- "$msg" log_refuse out_refuse && echo "refused: $msg" || { echo "FAIL: no '$msg' for: $*"; tail -3 log_refuse; status=1; }
+}
+refuse "ERROR: triaxial.in: pconf = 0 must be > 0 (use uniaxial.in without confinement)" \
+  -in "$decks/calibration/triaxial.in" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" -var pconf 0
+refuse "ERROR: pack.in: faces = wavy (must be cut or flat)" \
+  -in "$decks/prep/pack.in" -var lx 0.05 -var ly 0.05 -var lz 0.05 -var ncompact 100 -var nrelax 100 -var faces wavy -var out x.data
+refuse "ERROR: pack.in: faces flat needs shape box, not cylinder" \
+  -in "$decks/prep/pack.in" -var lx 0.05 -var ly 0.05 -var lz 0.05 -var ncompact 100 -var nrelax 100 -var faces flat \
+  -var shape cylinder -var radius 0.02 -var out x.data
 exit $status

@@ -18,6 +18,11 @@ using namespace runwaydem::post;
 
 int main(int argc, char **argv)
 {
+  // legend: the file name without folder and extension
+  auto legend = [](const std::string &f) {
+    std::string b = f.substr(f.find_last_of('/') == std::string::npos ? 0 : f.find_last_of('/') + 1);
+    return b.substr(0, b.find_last_of('.'));
+  };
   CLI::App app{"dem-stress-strain: peak, strain at peak and modulus of uniaxial/triaxial curves (+ PNG)."};
   std::vector<std::string> files;
   std::string xcol = "strain", ycol = "stress_Pa", png, xlabel = "axial strain [-]", ylabel = "stress [MPa]";
@@ -30,7 +35,9 @@ int main(int argc, char **argv)
   app.add_option("--fit-lo", lo, "lower bound of the modulus fit, fraction of the peak")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   app.add_option("--fit-hi", hi, "upper bound of the modulus fit, fraction of the peak")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   app.add_option("--plot", png, "PNG of all curves");
+  app.add_option("--ylabel", ylabel, "y axis label of the PNG (default: stress, or q for --y q_Pa)");
   CLI11_PARSE(app, argc, argv);
+  if (app.count("--ylabel") == 0 && ycol == "q_Pa") ylabel = "deviatoric stress q [MPa]";
   try {
     if (!(hi > lo)) throw InputError("--fit-hi must exceed --fit-lo");
     std::printf("%-40s %14s %14s %14s %8s %6s\n", "file", "peak_MPa", "strain_at_peak", "modulus_GPa", "poisson",
@@ -43,7 +50,7 @@ int main(int argc, char **argv)
       std::printf("%-40s %14.4f %14.6g %14.4f %8.4f %6d\n", files[k].c_str(), s.peak / 1e6, s.strain_at_peak,
                   s.modulus / 1e9, s.poisson, s.points_in_fit);
       gp << (k ? ", " : "") << "'" << files[k] << "' using (column('" << xcol << "')):(column('" << ycol
-         << "')/1e6) with lines lw 2 title '" << files[k] << "'";
+         << "')/1e6) with lines lw 2 title '" << legend(files[k]) << "'";
     }
     gp << "\n";
     if (!png.empty()) {

@@ -136,14 +136,16 @@ def main():
     scratch = tempfile.mkdtemp(prefix='mutate_')
     env = dict(os.environ, OMP_NUM_THREADS='1', RUNWAYDEM_DELETE_ON_ERROR='1')
     # shared inputs: a tiny runway packing and a 7 cm cube, made once by the unmutated decks
+    # (not test cases: no leak check there, LeakSanitizer's exit status would stop the setup)
+    setup_env = dict(env, ASAN_OPTIONS=(os.environ.get('ASAN_OPTIONS', '') + ':detect_leaks=0').lstrip(':'))
     pack, cube = os.path.join(scratch, 'tiny.data'), os.path.join(scratch, 'cube.data')
     subprocess.run([a.lmp, '-in', os.path.join(ROOT, 'decks/runway/runway.in'), '-var', 'decks',
                     os.path.join(ROOT, 'decks')] + decks(pack)['runway'][2][:-4] +
                    ['-var', 'pack', pack, '-var', 'packonly', 'yes', '-screen', 'none', '-log', 'none'],
-                   cwd=scratch, env=env, check=True)
+                   cwd=scratch, env=setup_env, check=True)
     subprocess.run([a.lmp, '-in', os.path.join(ROOT, 'decks/prep/pack.in'), '-var', 'lx', '0.07', '-var', 'ly', '0.07',
                     '-var', 'lz', '0.07', '-var', 'ncompact', '3000', '-var', 'nrelax', '1000', '-var', 'out', cube,
-                    '-screen', 'none', '-log', 'none'], cwd=scratch, env=env, check=True)
+                    '-screen', 'none', '-log', 'none'], cwd=scratch, env=setup_env, check=True)
     table = decks(pack)
     counts = {'error': 0, 'ran': 0, 'crash': 0, 'hang': 0, 'leak': 0}
     lammps_leak_runs = 0
