@@ -13,6 +13,7 @@
 ------------------------------------------------------------------------- */
 
 #include "fix_projectile.h"
+#include "fix_restart_forces.h"
 
 #include "mohr_common.h"
 
@@ -23,6 +24,7 @@
 #include "force.h"
 #include "math_const.h"
 #include "math_extra.h"
+#include "modify.h"
 #include "neighbor.h"
 #include "pair.h"
 #include "platform.h"
@@ -40,7 +42,7 @@ using MathConst::MY_PI;
 
 static constexpr double G0 = 9.80665;    // standard gravity [m/s^2]
 static constexpr int NVECTOR = 19;
-static constexpr int NRESTART = 18;
+static constexpr int NRESTART = 25;    // a count, then the state (with the contact force and torque)
 
 /* ---------------------------------------------------------------------- */
 
@@ -354,6 +356,13 @@ void FixProjectile::reset_dt()
 
 void FixProjectile::setup(int vflag)
 {
+  // after a restart with fix restart/forces, the body keeps the contact force
+  // and torque of the step the file was written (computed with half-step
+  // velocities), as the particles keep theirs
+  bool keep = false;
+  if (restart_reset)
+    for (auto *f : modify->get_fix_by_style("^restart/forces"))
+      if (dynamic_cast<FixRestartForces *>(f)->restoring()) keep = true;
   grid_built = false;
   if (utils::strmatch(update->integrate_style, "^verlet"))
     post_force(vflag);
@@ -362,6 +371,13 @@ void FixProjectile::setup(int vflag)
     respa->copy_flevel_f(ilevel_respa);
     post_force_respa(vflag, ilevel_respa, 0);
     respa->copy_f_flevel(ilevel_respa);
+  }
+  if (keep) {
+    for (int k = 0; k < 3; k++) {
+      fcontact[k] = fcontact_restart[k];
+      tcontact[k] = tcontact_restart[k];
+    }
+    restart_reset = 0;
   }
   if (dof == 6) MathExtra::mq_to_omega(angmom, quat, inertia, omega);
 }
@@ -755,6 +771,7 @@ void FixProjectile::write_restart(FILE *fp)
   if (comm->me != 0) return;
   double list[NRESTART];
   int n = 0;
+  list[n++] = NRESTART;
   for (int k = 0; k < 3; k++) list[n++] = xcm[k];
   for (int k = 0; k < 3; k++) list[n++] = vcm[k];
   for (int k = 0; k < 4; k++) list[n++] = quat[k];
@@ -764,6 +781,8 @@ void FixProjectile::write_restart(FILE *fp)
   list[n++] = vresidual;
   list[n++] = touched;
   list[n++] = maxdecel;
+  for (int k = 0; k < 3; k++) list[n++] = fcontact[k];
+  for (int k = 0; k < 3; k++) list[n++] = tcontact[k];
   int size = n * sizeof(double);
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(list, sizeof(double), n, fp);
@@ -774,7 +793,10 @@ void FixProjectile::write_restart(FILE *fp)
 void FixProjectile::restart(char *buf)
 {
   auto *list = reinterpret_cast<double *>(buf);
-  int n = 0;
+  if (static_cast<int>(list[0]) != NRESTART)
+    error->all(FLERR, "Fix projectile: the restart file holds another layout of its state (written by an older "
+                      "runwaydem); rerun from the start");
+  int n = 1;
   for (int k = 0; k < 3; k++) xcm[k] = list[n++];
   for (int k = 0; k < 3; k++) vcm[k] = list[n++];
   for (int k = 0; k < 4; k++) quat[k] = list[n++];
@@ -784,6 +806,8 @@ void FixProjectile::restart(char *buf)
   vresidual = list[n++];
   touched = static_cast<int>(list[n++]);
   maxdecel = list[n++];
+  for (int k = 0; k < 3; k++) fcontact_restart[k] = list[n++];
+  for (int k = 0; k < 3; k++) tcontact_restart[k] = list[n++];
   if (dof == 6) {
     update_axis();
     MathExtra::mq_to_omega(angmom, quat, inertia, omega);

@@ -548,10 +548,29 @@ void BondBPMMohr::settings(int narg, char **arg)
       in_store = false;
     }
   }
+  // store/local ID N value...: check the count and N here; LAMMPS's BondBPM
+  // reads them unchecked (past the end of the arguments when they are
+  // missing) and keeps the ID of a fix it never created when N is bad, which
+  // its destructor then fails to delete (a crash when the instance is closed)
+  for (int i = 0; i < narg; i++) {
+    if (args[i] != "store/local") continue;
+    if (i + 3 >= narg)
+      error->all(FLERR, "Illegal bond_style bpm/mohr command: store/local needs a fix ID, N and at least one value");
+    const int n = utils::inumeric(FLERR, arg[i + 2], false, lmp);
+    if (n <= 0) error->all(FLERR, "Illegal bond_style bpm/mohr command: store/local N = {} must be > 0", n);
+  }
   std::vector<char *> argv2;
   for (auto &a : args) argv2.push_back(&a[0]);
 
-  BondBPM::settings(narg, argv2.data());
+  try {
+    BondBPM::settings(narg, argv2.data());
+  } catch (...) {
+    if (id_fix_store_local && !modify->get_fix_by_id(id_fix_store_local)) {
+      delete[] id_fix_store_local;
+      id_fix_store_local = nullptr;
+    }
+    throw;
+  }
   for (auto &e : extra) pack_choice[e.first] = e.second;
 
   for (int iarg : leftover_iarg)

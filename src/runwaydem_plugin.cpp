@@ -10,6 +10,7 @@
 #include "compute_bpm_mohr_broken.h"
 #include "create_bonds_gap.h"
 #include "fix_projectile.h"
+#include "fix_restart_forces.h"
 #include "fix_wall_servo.h"
 #include "pair_mohr_contact.h"
 
@@ -51,6 +52,8 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
       (void *) &create2<ComputeBPMMohrBroken>);
   add("fix", "projectile", "runwaydem rigid analytic-nose projectile with penalty contact",
       (void *) &create2<FixProjectile>);
+  add("fix", "restart/forces", "runwaydem forces and torques kept in restart files for an exact continuation",
+      (void *) &create2<FixRestartForces>);
   add("fix", "wall/servo", "runwaydem planar walls: fixed, moving or servo-controlled to a stress",
       (void *) &create2<FixWallServo>);
   add("command", "create_bonds/gap", "runwaydem bonding by surface gap relative to the mean diameter",

@@ -55,7 +55,7 @@ set_tests_properties(build_errors PROPERTIES TIMEOUT 300)
 add_test(NAME lmp_lists_styles
   COMMAND ${CMAKE_BINARY_DIR}/lmp -log none -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/list_styles.in)
 set_tests_properties(lmp_lists_styles PROPERTIES
-  PASS_REGULAR_EXPRESSION "bond style plugin bpm/mohr.*pair style plugin mohr/contact.*compute style plugin bpm/mohr/broken.*command style plugin create_bonds/gap"
+  PASS_REGULAR_EXPRESSION "bond style plugin bpm/mohr.*pair style plugin mohr/contact.*compute style plugin bpm/mohr/broken.*fix style plugin projectile.*fix style plugin restart/forces.*fix style plugin wall/servo.*command style plugin create_bonds/gap"
   FAIL_REGULAR_EXPRESSION "ERROR")
 
 # deck tests: the bonded-beam example with 1 and 2 ranks, and loaded as a plugin into stock LAMMPS
@@ -238,13 +238,15 @@ foreach(case
   set_tests_properties(cli_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}(.|\n)*exit=[1-9]")
 endforeach()
 
-# decks that once crashed (found by tests/mutate/mutate_decks.py): each must end in a clean ERROR
+# decks that once crashed (found by tests/mutate/mutate_decks.py): each must end in a clean ERROR,
+# also when the driver deletes the LAMMPS instance after it (RUNWAYDEM_DELETE_ON_ERROR=1)
 file(GLOB _crashers ${CMAKE_CURRENT_SOURCE_DIR}/mutate/crashers/*.in)
 foreach(deck ${_crashers})
   get_filename_component(name ${deck} NAME_WE)
   add_test(NAME crasher_${name} COMMAND sh -c "cd \"$1\" && \"$0\" -in \"$2\" -var nsteps 300 -log none 2>&1; echo exit=$?"
            ${CMAKE_BINARY_DIR}/lmp ${CMAKE_CURRENT_BINARY_DIR} ${deck})
-  set_tests_properties(crasher_${name} PROPERTIES ENVIRONMENT "${_deck_env}" PASS_REGULAR_EXPRESSION "ERROR: (.|\n)*exit=1\n")
+  set_tests_properties(crasher_${name} PROPERTIES ENVIRONMENT "${_deck_env};RUNWAYDEM_DELETE_ON_ERROR=1"
+                       PASS_REGULAR_EXPRESSION "ERROR: (.|\n)*exit=1\n")
 endforeach()
 
 # LAMMPS's own force-style testers on YAML references of the project's styles

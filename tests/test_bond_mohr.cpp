@@ -205,6 +205,8 @@ TEST_F(BondMohrTest, BadInput)
   TEST_FAILURE("unknown keyword 'dump'", command("bond_coeff 1 micro 1 1 1 1 0.1 dump 1 0"));
   TEST_FAILURE("Expected floating point", command("bond_coeff 1 micro abc 1 1 1 0.1"));
   TEST_FAILURE("unknown keyword 'smooth'", command("bond_style bpm/mohr smooth no"));
+  TEST_FAILURE("store/local needs a fix ID, N and at least one value", command("bond_style bpm/mohr store/local brk 10"));
+  TEST_FAILURE("store/local N = 0 must be > 0", command("bond_style bpm/mohr store/local brk 0 time"));
 
   command("pair_style mohr/contact");
   TEST_FAILURE("unexpected argument 'x'", command("pair_style mohr/contact x"));

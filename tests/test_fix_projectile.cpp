@@ -251,6 +251,23 @@ TEST_F(FixProjectileTest, GravityPlaneCrossingAndStopDepth)
   EXPECT_EQ(lmp->update->ntimestep, stopped_at + 10);
 }
 
+// fix restart/forces: arguments, group, atom style, place among the fixes
+TEST_F(FixProjectileTest, RestartForcesBadInput)
+{
+  box();
+  command("create_atoms 1 single 0 0 0");
+  TEST_FAILURE("expected 'fix ID group restart/forces', got 1 extra argument", command("fix k all restart/forces 5"));
+  command("group one id 1");
+  TEST_FAILURE("must use group all, not one", command("fix k one restart/forces"));
+  commands({"fix k all restart/forces", "fix p all projectile nose flat caliber 0.1 length 0.2 mass 1 tip 0 0 0.5"});
+  TEST_FAILURE("must be defined after fix p \\(style projectile\\), which adds forces", command("run 0"));
+  command("clear");
+  commands({"units si", "atom_style atomic", "boundary f f f", "region box block -1 1 -1 1 -1 1", "create_box 1 box",
+            "create_atoms 1 single 0 0 0", "mass 1 1", "pair_style zero 1.0", "pair_coeff * *",
+            "fix k all restart/forces"});
+  TEST_FAILURE("needs per-atom torque", command("run 0"));
+}
+
 // fix wall/servo: every keyword's bad value and the init checks
 TEST_F(FixProjectileTest, WallServoBadInput)
 {

@@ -3,10 +3,13 @@
 #  1. 1, 2 and 4 ranks (split across the shot line) give the same trajectory:
 #     tip position, depth, DOP and velocity every 10 steps to 1e-8 relative
 #     (the contact force, most sensitive to round-off in the breaking block, is reported);
+#     newton pair off (1 and 2 ranks) gives the same DOP within 0.5%;
 #  2. a run restarted at mid-penetration gives the same DOP as the
 #     uninterrupted run: to 1e-10 without velocity-dependent forces, and to
 #     1e-4 with damping and friction (LAMMPS recomputes the forces of the first
-#     step after a restart from full-step velocities, so damping differs there).
+#     step after a restart from full-step velocities, so damping differs there),
+#     and to 1e-9 with them when fix restart/forces keeps the forces of the
+#     restart step in the file (measured: equal to the last digit).
 #   test_penetration.sh <lmp> <deck>
 set -euo pipefail
 lmp=$1 deck=$2
@@ -37,11 +40,18 @@ for t in np2 np4; do
 done
 d1=$(dop np1)
 awk -v d="$d1" 'BEGIN { printf "DOP (1 rank) = %s m\n", d; exit (d < 0.02) }' || { echo "FAIL: no penetration"; status=1; }
+run 1 np1off -var newton_pair off
+run 2 np2off -var newton_pair off
+for t in np1off np2off; do
+  awk -v a="$d1" -v b="$(dop $t)" -v t="$t" 'BEGIN { d=(a-b)/a; if (d<0) d=-d;
+      printf "%s (newton pair off): DOP %s vs %s, rel diff %.3g (limit 0.005)\n", t, b, a, d; exit (d > 0.005) }' || status=1
+done
 
-for case in "nodamp -var damp 0 -var mu 0 1e-10" "damped -var damp 0.1 -var mu 0.1 1e-4"; do
+for case in "nodamp -var damp 0 -var mu 0 -var exact no 1e-10" "damped -var damp 0.1 -var mu 0.1 -var exact no 1e-4" \
+            "exact -var damp 0.1 -var mu 0.1 -var exact yes 1e-9"; do
   set -- $case
   name=$1 tol=${*: -1}
-  vars=("${@:2:6}")
+  vars=("${@:2:9}")
   run 1 "full_$name" -var mode full "${vars[@]}"
   run 1 "half_$name" -var mode half "${vars[@]}"
   run 1 "cont_$name" -var mode cont "${vars[@]}"

@@ -203,6 +203,8 @@ def main():
         if outcome in ('crash', 'hang', 'leak'):
             keep = os.path.join(a.out, 'crashers', f'case{case}')
             shutil.copytree(work, keep, ignore=shutil.ignore_patterns('*.data', '*.dump'))
+            with open(os.path.join(keep, 'output.txt'), 'w') as f:
+                f.write(out)
             print(f'mutate_decks: case {case} ({name}, {target}, {desc}): {outcome.upper()} rc={rc}', flush=True)
         shutil.rmtree(work, ignore_errors=True)
         if (case + 1) % 50 == 0 or case + 1 == a.n:
