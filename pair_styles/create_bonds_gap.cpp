@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <string>
 
 using namespace LAMMPS_NS;
@@ -65,6 +66,9 @@ void CreateBondsGap::command(int narg, char **arg)
     error->all(FLERR, "create_bonds/gap: gap fraction {} must be in [0, 1]", gapfrac);
 
   int specialflag = 1;
+  // (itype <= jtype) -> bond type; local, so an ERROR below frees it (LAMMPS
+  // does not delete a command object whose command() threw)
+  std::map<std::pair<int, int>, int> typemap;
   int iarg = 4;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "map") == 0) {

@@ -15,7 +15,6 @@ CommandStyle(create_bonds/gap,CreateBondsGap);
 
 #include "command.h"
 
-#include <map>
 #include <utility>
 
 namespace LAMMPS_NS {
@@ -28,7 +27,6 @@ class CreateBondsGap : public Command {
  private:
   int group1bit, group2bit, btype;
   double gapfrac;
-  std::map<std::pair<int, int>, int> typemap;    // (itype<=jtype) -> bond type
 };
 
 }    // namespace LAMMPS_NS
