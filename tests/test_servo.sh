@@ -42,6 +42,8 @@ refuse() {  # refuse <expected message> <lmp arguments...>
 }
 refuse "ERROR: triaxial.in: pconf = 0 must be > 0 (use uniaxial.in without confinement)" \
   -in "$decks/calibration/triaxial.in" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" -var pconf 0
+refuse "ERROR: uniaxial.in: mode = shear (must be compression or tension)" \
+  -in "$decks/calibration/uniaxial.in" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" -var mode shear -var image no
 refuse "ERROR: pack.in: faces = wavy (must be cut or flat)" \
   -in "$decks/prep/pack.in" -var lx 0.05 -var ly 0.05 -var lz 0.05 -var ncompact 100 -var nrelax 100 -var faces wavy -var out x.data
 refuse "ERROR: pack.in: faces flat needs shape box, not cylinder" \

@@ -42,4 +42,12 @@ while read -r key val; do
     *) echo "FAIL: unknown reference key $key"; status=1 ;;
   esac
 done < "$ref"
+# uniaxial tension of the same specimen (-var mode tension): a positive peak,
+# and fc/ft inside the range concretes and bonded DEM specimens show (3-15)
+"$lmp" -in "$decks/calibration/uniaxial.in" -var data cube.data -var mode tension -var out tension.csv \
+  -var params "$decks/calibration/concrete_calibrated.params" -var rate 0.02 -var dstrain 1e-6 -var image no \
+  -screen none -log log_ten
+ft=$(grep '^RESULT' log_ten | tail -n 1 | sed 's/.*max_stress_Pa=\([-0-9.e+]*\).*/\1/')
+awk -v ft="$ft" -v fc="$peak_Pa" 'BEGIN { printf "tension: ft %.4g Pa, fc/ft %.3g (limits 3-15)\n", ft, fc / ft;
+     exit !(ft > 0 && fc / ft > 3 && fc / ft < 15) }' || status=1
 exit $status
