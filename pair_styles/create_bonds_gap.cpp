@@ -18,6 +18,7 @@
 #include "neigh_list.h"
 #include "neigh_request.h"
 #include "neighbor.h"
+#include "pair.h"
 #include "special.h"
 
 #include <cmath>
@@ -120,6 +121,23 @@ void CreateBondsGap::command(int narg, char **arg)
                "create_bonds/gap: comm_modify cutoff {} is more than 1e6 times the box size {}; LAMMPS's "
                "neighbor bins would overflow",
                comm->cutghostuser, extent);
+
+  // a box orders of magnitude larger than the particles' reach (a typo in a
+  // region) makes LAMMPS bin all of it at the neighbor cutoff: gigabytes and
+  // minutes before anything happens. Half-cutoff bins per rank, as LAMMPS's
+  // default binning; refuse more than 2e8 (about 1 GB of bin arrays)
+  {
+    double cut = rcut + neighbor->skin;
+    if (force->pair) cut = MAX(cut, force->pair->cutforce + neighbor->skin);
+    const double bin = 0.5 * cut;
+    const double nbins = (domain->xprd / bin + 1.0) * (domain->yprd / bin + 1.0) *
+        (domain->dimension == 3 ? domain->zprd / bin + 1.0 : 1.0) / comm->nprocs;
+    if (nbins > 2e8)
+      error->all(FLERR,
+                 "create_bonds/gap: the box {:.6g} x {:.6g} x {:.6g} needs about {:.3g} neighbor bins of {:.3g} "
+                 "per rank (more than 2e8); make the box fit the particles or use more ranks",
+                 domain->xprd, domain->yprd, domain->zprd, nbins, bin);
+  }
 
   const bigint nbonds_previous = atom->nbonds;
 
