@@ -28,7 +28,7 @@
 #include "neighbor.h"
 #include "pair.h"
 #include "platform.h"
-#include "respa.h"
+#include "fix_respa_setup.h"
 #include "timer.h"
 #include "update.h"
 
@@ -322,9 +322,7 @@ void FixProjectile::init()
   if (!atom->radius_flag) error->all(FLERR, "Fix projectile requires per-atom radius (atom style sphere or bpm/sphere)");
   // r-RESPA: the body is integrated with the outer time step and its contact
   // forces enter the outermost level (particles see them with that step)
-  ilevel_respa = 0;
-  if (utils::strmatch(update->integrate_style, "^respa"))
-    ilevel_respa = dynamic_cast<Respa *>(update->integrate)->nlevels - 1;
+  ilevel_respa = runwaydem::outer_respa_level(update);
   dtv = update->dt;
   dtf = 0.5 * update->dt;
 
@@ -364,14 +362,7 @@ void FixProjectile::setup(int vflag)
     for (auto *f : modify->get_fix_by_style("^restart/forces"))
       if (dynamic_cast<FixRestartForces *>(f)->restoring()) keep = true;
   grid_built = false;
-  if (utils::strmatch(update->integrate_style, "^verlet"))
-    post_force(vflag);
-  else {
-    auto *respa = dynamic_cast<Respa *>(update->integrate);
-    respa->copy_flevel_f(ilevel_respa);
-    post_force_respa(vflag, ilevel_respa, 0);
-    respa->copy_f_flevel(ilevel_respa);
-  }
+  runwaydem::setup_post_force(this, update, vflag, ilevel_respa);
   if (keep) {
     for (int k = 0; k < 3; k++) {
       fcontact[k] = fcontact_restart[k];

@@ -22,7 +22,7 @@
 #include "input.h"
 #include "modify.h"
 #include "variable.h"
-#include "respa.h"
+#include "fix_respa_setup.h"
 #include "update.h"
 
 #include <cmath>
@@ -165,9 +165,7 @@ void FixWallServo::init()
     update_target();
   }
   // r-RESPA: wall forces enter the outermost level
-  ilevel_respa = 0;
-  if (utils::strmatch(update->integrate_style, "^respa"))
-    ilevel_respa = dynamic_cast<Respa *>(update->integrate)->nlevels - 1;
+  ilevel_respa = runwaydem::outer_respa_level(update);
 }
 
 void FixWallServo::post_force_respa(int vflag, int ilevel, int /*iloop*/)
@@ -205,14 +203,7 @@ void FixWallServo::init_positions()
 void FixWallServo::setup(int vflag)
 {
   if (!pos_set) init_positions();
-  if (utils::strmatch(update->integrate_style, "^verlet"))
-    post_force(vflag);
-  else {
-    auto *respa = dynamic_cast<Respa *>(update->integrate);
-    respa->copy_flevel_f(ilevel_respa);
-    post_force_respa(vflag, ilevel_respa, 0);
-    respa->copy_f_flevel(ilevel_respa);
-  }
+  runwaydem::setup_post_force(this, update, vflag, ilevel_respa);
 }
 
 /* ----------------------------------------------------------------------
