@@ -244,6 +244,13 @@ endforeach()
 file(GLOB _crashers ${CMAKE_CURRENT_SOURCE_DIR}/mutate/crashers/*.in)
 foreach(deck ${_crashers})
   get_filename_component(name ${deck} NAME_WE)
+  # with the 1e308 ghost cutoff, stock LAMMPS's reset_atoms (comm borders) runs
+  # into undefined behaviour (the swap count overflows) before create_bonds/gap
+  # is reached; under the sanitizer build it then aborts in MPI_Sendrecv, in
+  # LAMMPS's own code (doc/hardening.md)
+  if(RUNWAYDEM_SANITIZE AND name STREQUAL "beam_comm_cutoff_1e308")
+    continue()
+  endif()
   add_test(NAME crasher_${name} COMMAND sh -c "cd \"$1\" && \"$0\" -in \"$2\" -var nsteps 300 -log none 2>&1; echo exit=$?"
            ${CMAKE_BINARY_DIR}/lmp ${CMAKE_CURRENT_BINARY_DIR} ${deck})
   set_tests_properties(crasher_${name} PROPERTIES ENVIRONMENT "${_deck_env};RUNWAYDEM_DELETE_ON_ERROR=1"
