@@ -129,8 +129,14 @@ bool plot_decelerations(const std::vector<RunRow> &rows, const CollectOptions &o
                         const std::string &time_column)
 {
   std::ostringstream data, plot;
+  // runs that differ in nothing the label shows (e.g. the target radius) get
+  // their folder name added
+  std::map<std::string, int> seen;
+  for (const auto &r : rows) seen[label(r)]++;
   int n = 0;
   for (const auto &r : rows) {
+    std::string title = label(r);
+    if (seen[title] > 1) title += " (" + r.dir.substr(r.dir.find_last_of('/') == std::string::npos ? 0 : r.dir.find_last_of('/') + 1) + ")";
     const std::string path = r.dir + "/" + opt.deceleration;
     if (!file_exists(path)) continue;
     const Table t = read_time_series(path);
@@ -138,7 +144,7 @@ bool plot_decelerations(const std::vector<RunRow> &rows, const CollectOptions &o
     data << "$d" << n << " << EOD\n";
     for (size_t k = 0; k < tt.size(); k++) data << tt[k] * 1e3 << " " << g[k] << "\n";
     data << "EOD\n";
-    plot << (n ? ", " : "plot ") << "$d" << n << " using 1:2 with lines lw 2 title '" << label(r) << "'";
+    plot << (n ? ", " : "plot ") << "$d" << n << " using 1:2 with lines lw 2 title '" << title << "'";
     n++;
   }
   if (n == 0) throw InputError("no run folder has a " + opt.deceleration + " to plot");
