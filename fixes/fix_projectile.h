@@ -43,11 +43,9 @@ class FixProjectile : public Fix {
   void *extract(const char *, int &) override;
 
  private:
-  int ilevel_respa = 0;
+  int ilevel_respa = 0;    // r-RESPA: the body moves and its contact forces act at the outermost level
   double fcontact_restart[3] = {0.0, 0.0, 0.0};    // contact force and torque read from a restart file
-  double tcontact_restart[3] = {0.0, 0.0, 0.0};    // r-RESPA: the body moves and its contact forces act at the outermost level
-
- private:
+  double tcontact_restart[3] = {0.0, 0.0, 0.0};
   enum RefPoint { TIP = 0, COM = 1, TAIL = 2 };
 
   runwaydem::ProjectileShape shape;

@@ -43,17 +43,13 @@ FixRestartForces::FixRestartForces(LAMMPS *lmp, int narg, char **arg) : Fix(lmp,
 /* ----------------------------------------------------------------------
    the internal store: 6 values per atom, no ghosts, kept in restart files;
    created with an ID derived from this fix's, so the same fix command after
-   read_restart gets the stored values back
+   read_restart gets the stored values back (STORE/ATOM starts them at zero)
 ------------------------------------------------------------------------- */
 
 void FixRestartForces::post_constructor()
 {
   store = dynamic_cast<FixStoreAtom *>(modify->add_fix(id_store + " all STORE/ATOM 6 0 0 1"));
   if (!store) error->all(FLERR, "Fix restart/forces could not create its store");
-  if (!store->restart_reset) {
-    for (int i = 0; i < atom->nlocal; i++)
-      for (int k = 0; k < 6; k++) store->astore[i][k] = 0.0;
-  }
 }
 
 FixRestartForces::~FixRestartForces()
@@ -83,9 +79,29 @@ void FixRestartForces::init()
   }
 }
 
+// the store's restart_reset: set by read_restart's data, cleared once restored
 bool FixRestartForces::restoring() const
 {
-  return store && store->restart_reset && !restored_done;
+  return store && store->restart_reset;
+}
+
+// copy f and torque of the local atoms to (save) or from the store
+void FixRestartForces::transfer(bool to_store)
+{
+  double **f = atom->f;
+  double **torque = atom->torque;
+  double **s = store->astore;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = 0; k < 3; k++) {
+      double &fs = s[i][k], &ts = s[i][3 + k];
+      if (to_store) {
+        fs = f[i][k];
+        ts = torque[i][k];
+      } else {
+        f[i][k] = fs;
+        torque[i][k] = ts;
+      }
+    }
 }
 
 /* ----------------------------------------------------------------------
@@ -95,16 +111,7 @@ bool FixRestartForces::restoring() const
 void FixRestartForces::setup(int /*vflag*/)
 {
   if (!restoring()) return;
-  double **f = atom->f;
-  double **torque = atom->torque;
-  double **s = store->astore;
-  for (int i = 0; i < atom->nlocal; i++) {
-    for (int k = 0; k < 3; k++) {
-      f[i][k] = s[i][k];
-      torque[i][k] = s[i][3 + k];
-    }
-  }
-  restored_done = true;
+  transfer(false);
   store->restart_reset = 0;
   if (comm->me == 0)
     utils::logmesg(lmp, "fix restart/forces: forces and torques of step {} restored from the restart file\n",
@@ -113,27 +120,14 @@ void FixRestartForces::setup(int /*vflag*/)
 
 /* ---------------------------------------------------------------------- */
 
-void FixRestartForces::save()
-{
-  double **f = atom->f;
-  double **torque = atom->torque;
-  double **s = store->astore;
-  for (int i = 0; i < atom->nlocal; i++) {
-    for (int k = 0; k < 3; k++) {
-      s[i][k] = f[i][k];
-      s[i][3 + k] = torque[i][k];
-    }
-  }
-}
-
 // a periodic restart file is written after end_of_step on its step
 void FixRestartForces::end_of_step()
 {
-  if (output->restart_flag && output->next_restart == update->ntimestep) save();
+  if (output->restart_flag && output->next_restart == update->ntimestep) transfer(true);
 }
 
 // a write_restart command after the run
 void FixRestartForces::post_run()
 {
-  save();
+  transfer(true);
 }

@@ -37,8 +37,7 @@ class FixRestartForces : public Fix {
  private:
   std::string id_store;
   class FixStoreAtom *store = nullptr;
-  bool restored_done = false;
-  void save();
+  void transfer(bool to_store);
 };
 
 }    // namespace LAMMPS_NS

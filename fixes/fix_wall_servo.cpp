@@ -152,11 +152,10 @@ int FixWallServo::setmask()
 void FixWallServo::init()
 {
   if (!atom->radius_flag) error->all(FLERR, "Fix wall/servo requires per-atom radius (atom style sphere or bpm/sphere)");
-  static const char *names[NFACE] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
   for (int k = 0; k < NFACE; k++)
     if (mode[k] != OFF && domain->periodicity[k / 2])
       error->all(FLERR, "Fix wall/servo: face {} is on the periodic dimension {}; make it off or the boundary non-periodic",
-                 names[k], "xyz"[k / 2]);
+                 face_names[k], "xyz"[k / 2]);
   if (!pvar.empty()) {
     ivar = input->variable->find(pvar.c_str());
     if (ivar < 0) error->all(FLERR, "Fix wall/servo: pressure variable {} does not exist", pvar);

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -19,10 +20,7 @@ using namespace runwaydem::post;
 int main(int argc, char **argv)
 {
   // legend: the file name without folder and extension
-  auto legend = [](const std::string &f) {
-    std::string b = f.substr(f.find_last_of('/') == std::string::npos ? 0 : f.find_last_of('/') + 1);
-    return b.substr(0, b.find_last_of('.'));
-  };
+  auto legend = [](const std::string &f) { return std::filesystem::path(f).stem().string(); };
   CLI::App app{"dem-stress-strain: peak, strain at peak and modulus of uniaxial/triaxial curves (+ PNG)."};
   std::vector<std::string> files;
   std::string xcol = "strain", ycol = "stress_Pa", png, xlabel = "axial strain [-]", ylabel = "stress [MPa]";

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 namespace runwaydem::post {
@@ -136,7 +137,7 @@ bool plot_decelerations(const std::vector<RunRow> &rows, const CollectOptions &o
   int n = 0;
   for (const auto &r : rows) {
     std::string title = label(r);
-    if (seen[title] > 1) title += " (" + r.dir.substr(r.dir.find_last_of('/') == std::string::npos ? 0 : r.dir.find_last_of('/') + 1) + ")";
+    if (seen[title] > 1) title += " (" + std::filesystem::path(r.dir).filename().string() + ")";
     const std::string path = r.dir + "/" + opt.deceleration;
     if (!file_exists(path)) continue;
     const Table t = read_time_series(path);
