@@ -14,7 +14,7 @@
 using namespace LAMMPS_NS;
 
 MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int nvalues, int narg,
-                                              char **arg)
+                                              char **arg, bool allow_friction)
 {
   Error *error = lmp->error;
   CoeffArgs c;
@@ -39,6 +39,12 @@ MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int 
       if (c.beta_n < 0.0) error->all(FLERR, "Illegal {}: damping ratio beta_n = {} < 0", cmd, c.beta_n);
       if (c.beta_t < 0.0) error->all(FLERR, "Illegal {}: damping ratio beta_t = {} < 0", cmd, c.beta_t);
       iarg += 3;
+    } else if (allow_friction && strcmp(arg[iarg], "friction") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Illegal {}: friction needs one value (mu_c)", cmd);
+      c.friction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (c.friction < 0.0)
+        error->all(FLERR, "Illegal {}: sliding friction mu_c = {} must be >= 0", cmd, c.friction);
+      iarg += 2;
     } else
       error->all(FLERR, "Illegal {}: unknown keyword '{}'", cmd, arg[iarg]);
   }

@@ -20,11 +20,14 @@ struct CoeffArgs {
   int mode = MICRO;
   double val[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   double beta_n = 0.0, beta_t = 0.0;
+  double friction = -1.0;    // `friction mu_c` (pair only); < 0: not given
 };
 
-// Parse arg[0] = micro|macro, arg[1..nvalues], then optional `damp bn bt`.
+// Parse arg[0] = micro|macro, arg[1..nvalues], then optional `damp bn bt`
+// and, where allow_friction is true, `friction mu_c`.
 // `cmd` names the command in error messages (e.g. "bond_coeff bpm/mohr").
-CoeffArgs parse_coeff(LAMMPS *lmp, const char *cmd, int nvalues, int narg, char **arg);
+CoeffArgs parse_coeff(LAMMPS *lmp, const char *cmd, int nvalues, int narg, char **arg,
+                      bool allow_friction = false);
 
 // Tangential relative velocity of the contact point of spheres 1 and 2 with
 // lever arms a1, a2 along the unit normal n (from 2 to 1):

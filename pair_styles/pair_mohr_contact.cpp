@@ -269,8 +269,10 @@ void PairMohrContact::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I J micro Kn Ks mu_p [damp beta_n beta_t]
-   pair_coeff I J macro E nu mu    [damp beta_n beta_t]
+   pair_coeff I J micro Kn Ks mu_p [damp beta_n beta_t] [friction mu_c]
+   pair_coeff I J macro E nu mu    [damp beta_n beta_t] [friction mu_c]
+   friction: the sliding friction of Eq. (6) set directly instead of mu_p
+   (micro value or Eq. (11) of mu)
 ------------------------------------------------------------------------- */
 
 void PairMohrContact::coeff(int narg, char **arg)
@@ -284,7 +286,7 @@ void PairMohrContact::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  const auto c = MohrCommon::parse_coeff(lmp, "pair_coeff mohr/contact", 3, narg - 2, &arg[2]);
+  const auto c = MohrCommon::parse_coeff(lmp, "pair_coeff mohr/contact", 3, narg - 2, &arg[2], true);
   const int m = c.mode;
   const double *val = c.val;
   const double bn = c.beta_n, bt = c.beta_t;
@@ -309,6 +311,7 @@ void PairMohrContact::coeff(int narg, char **arg)
     k2 = s.ks1;
     k3 = s.mu_p;
   }
+  if (c.friction >= 0.0) k3 = c.friction;
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {

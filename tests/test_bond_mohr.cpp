@@ -37,6 +37,28 @@ class BondMohrTest : public LAMMPSTest {
   double fx(int tag) { return lmp->atom->f[local(tag)][0]; }
   double fy(int tag) { return lmp->atom->f[local(tag)][1]; }
   double broken(int k) { return compute_vector("nb", k); }
+  int dim = 0;
+
+  // break the bond in tension, push the pair back into compression by c,
+  // then slide: the tangential force saturates at mu |Fn| = mu Kn c (Eq. 6)
+  void slide_after_break(double mu)
+  {
+    commands({"group one id 1", "group two id 2", "fix hold one move linear 0 0 0",
+              "fix pull two move linear 1.0 0 0"});
+    command("run 1");    // Xn = 1e-6 > Xb
+    ASSERT_EQ(broken(0), 1.0);
+    command("unfix pull");
+    const double c = 1e-6;
+    command("displace_atoms two move " + fmtd(-1e-6 - c) + " 0 0 units box");
+    command("fix slide two move linear 0 0.5 0");
+    command("run 200");    // slide 1e-4 m: far beyond the elastic limit mu Kn c / Ks
+    const double r = std::sqrt((D - c) * (D - c) + 1e-4 * 1e-4);
+    const double fn = KN * (D - r);
+    // normal force along the line of centres, tangential capped at mu Fn
+    const double fy_normal = -fn * 1e-4 / r;    // repulsion on atom 1 points away from atom 2
+    const double ft = lmp->atom->f[local(1)][1] - fy_normal;
+    EXPECT_NEAR(std::fabs(ft), mu * fn, 1e-3 * mu * fn);
+  }
 };
 
 TEST_F(BondMohrTest, BondsCreatedByGap)
@@ -150,27 +172,21 @@ TEST_F(BondMohrTest, ShearBreaksAtMohrCoulombStrength)
 
 TEST_F(BondMohrTest, SlidingFrictionAfterBreak)
 {
-  // break in tension, push the pair back into compression by c, then slide:
-  // the tangential force saturates at mu_p |Fn| = mu_p Kn c  (Eq. 6)
-  const double dt = 1e-6;
-  two_particles("", dt);
-  commands({"group one id 1", "group two id 2", "fix hold one move linear 0 0 0",
-            "fix pull two move linear 1.0 0 0"});
-  command("run 1");    // Xn = 1e-6 > Xb
-  ASSERT_EQ(broken(0), 1.0);
-  command("unfix pull");
-  const double c = 1e-6;
-  command("displace_atoms two move " + fmtd(-1e-6 - c) + " 0 0 units box");
-  command("fix slide two move linear 0 0.5 0");
-  command("run 200");    // slide 1e-4 m: far beyond the elastic limit mu_p Kn c / Ks
-  const double r = std::sqrt((D - c) * (D - c) + 1e-4 * 1e-4);
-  const double overlap = D - r;
-  const double fn = KN * overlap;
-  // normal force along the line of centres, tangential capped at mu_p Fn
-  const double nfy = 1e-4 / r;
-  const double fy_normal = -fn * nfy;          // repulsion on atom 1 points away from atom 2
-  const double ft = lmp->atom->f[local(1)][1] - fy_normal;
-  EXPECT_NEAR(std::fabs(ft), MUP * fn, 1e-3 * MUP * fn);
+  two_particles("", 1e-6);
+  slide_after_break(MUP);
+}
+
+TEST_F(BondMohrTest, SlidingFrictionKeywordOverridesMuP)
+{
+  // pair_coeff ... friction mu_c replaces Eq. (11)'s mu_p in Eq. (6); the
+  // bond's own Mohr-Coulomb mu_p is untouched
+  two_particles("", 1e-6);
+  command("pair_coeff * * macro 30e9 0.15 0.5 friction 0.45");
+  auto *mup = static_cast<double **>(lmp->force->pair->extract("mu_p", dim));
+  ASSERT_NE(mup, nullptr);
+  EXPECT_DOUBLE_EQ(mup[1][1], 0.45);
+  command("pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP) + " friction 0.45");
+  slide_after_break(0.45);
 }
 
 TEST_F(BondMohrTest, MacroScalesWithBondDiameter)
@@ -214,6 +230,9 @@ TEST_F(BondMohrTest, BadInput)
   TEST_FAILURE("expected 3 values, got 2", command("pair_coeff * * micro 1 1"));
   TEST_FAILURE("Ks = -2 must be >= 0", command("pair_coeff * * micro 1 -2 0.1"));
   TEST_FAILURE("nu = 0.3", command("pair_coeff * * macro 30e9 0.3 0.5"));
+  TEST_FAILURE("sliding friction mu_c = -0.2 must be >= 0", command("pair_coeff * * macro 30e9 0.15 0.5 friction -0.2"));
+  TEST_FAILURE("friction needs one value \\(mu_c\\)", command("pair_coeff * * micro 1 1 0.1 friction"));
+  TEST_FAILURE("unknown keyword 'friction'", command("bond_coeff 1 micro 1 1 1 1 0.1 friction 0.5"));
 
   TEST_FAILURE("cannot find group ID 'nogroup'", command("create_bonds/gap all nogroup 1 0.01"));
   TEST_FAILURE("bond type 2 is out of range", command("create_bonds/gap all all 2 0.01"));

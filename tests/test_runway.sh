@@ -61,4 +61,7 @@ expect_error "dtfac = 0.7 must lie in \(0, 0.5\]" -var dtfac 0.7
 expect_error "sand parameters /nonexistent.params: no such file" -var sand /nonexistent.params
 # a slab thicker than the target the packing holds
 expect_error "is 0.4599 m deep, not hc \+ hs = 0.7 m" -var hc 0.3 -var pack "$work/packs/runway_w0.25_hc0.06_hs0.4_d0.02-0.03.data"
+# the parameters file's c_muc reaches pair_coeff mohr/contact's friction keyword
+{ cat "$decks/calibration/concrete_calibrated.params"; echo "variable c_muc index -0.2"; } > muc.params
+expect_error "pair_coeff mohr/contact: sliding friction mu_c = -0.2 must be >= 0" -var concrete "$work/muc.params"
 exit $status
