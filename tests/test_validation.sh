@@ -29,6 +29,15 @@ for deck in concrete sand; do
   awk -v d="$dop" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: $deck: DOP $dop"; status=1; }
   [ "$bottomed" = 0 ] || { echo "FAIL: $deck: the shot reached the bottom"; status=1; }
 done
+# rim elastic (tethered, absorbing rim) on the same tiny concrete target
+mkdir -p elastic
+(cd elastic && "$lmp" -in "$decks/validation/concrete.in" -var rim elastic "${concrete[@]}" -screen none -log log.lammps) ||
+  { echo "FAIL: concrete.in -var rim elastic failed"; tail -n 5 elastic/log.lammps; status=1; }
+grep -q "elastic rim of [0-9]* spheres" elastic/log.lammps || { echo "FAIL: no elastic rim line"; status=1; }
+dop_e=$(grep '^RESULT validation' elastic/log.lammps | tr ' ' '\n' | awk -F= '$1 == "dop_m" {print $2}')
+dop_h=$(grep '^RESULT validation' concrete/log.lammps | tr ' ' '\n' | awk -F= '$1 == "dop_m" {print $2}')
+echo "rim elastic: DOP $dop_e m (held rim: $dop_h m)"
+awk -v d="$dop_e" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: elastic rim DOP $dop_e"; status=1; }
 expect_error() {    # deck regex -var overrides...
   local deck=$1 regex=$2 rc=0; shift 2
   "$lmp" -in "$decks/validation/$deck.in" "$@" -var decks "$decks" -screen none -log err.log > err.out 2>&1 < /dev/null || rc=$?
@@ -48,6 +57,9 @@ done
 expect_error concrete "depth = 0.2 m is shorter than the projectile plus six elements" -var depth 0.2
 expect_error sand "depth = 0.1 m is shorter than the projectile plus six elements" -var depth 0.1
 expect_error concrete "mass = 0 kg must be positive" -var mass 0
+expect_error concrete "rim = free: use hold or elastic" -var rim free "${concrete[@]}"
+expect_error concrete "rimE = -1 Pa must be positive" -var rim elastic -var rimE -1 "${concrete[@]}"
+expect_error sand "rim = elastic needs an all-concrete cylinder \(shape box, sand 0.35 m\)" -var rim elastic "${sand[@]}"
 expect_error concrete "radius = 0.1 m is below two calibres \(0.0762 m\)" -var radius 0.1
 expect_error concrete "dmax = 0.1 m exceeds the calibre 0.0762 m" -var dmin 0.01 -var dmax 0.1 -var depth 2
 expect_error sand "pdensity = -1 kg/m\^3 must be positive" -var pdensity -1
