@@ -58,6 +58,7 @@ expect_error concrete "depth = 0.2 m is shorter than the projectile plus six ele
 expect_error sand "depth = 0.1 m is shorter than the projectile plus six elements" -var depth 0.1
 expect_error concrete "mass = 0 kg must be positive" -var mass 0
 expect_error concrete "rim = free: use hold or elastic" -var rim free "${concrete[@]}"
+expect_error concrete "rotate = maybe: use yes or no" -var rotate maybe "${concrete[@]}"
 expect_error concrete "rimE = -1 Pa must be positive" -var rim elastic -var rimE -1 "${concrete[@]}"
 expect_error sand "rim = elastic needs an all-concrete cylinder \(shape box, sand 0.35 m\)" -var rim elastic "${sand[@]}"
 expect_error concrete "radius = 0.1 m is below two calibres \(0.0762 m\)" -var radius 0.1
