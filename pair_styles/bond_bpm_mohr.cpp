@@ -6,6 +6,7 @@
      normal spring       Fn = Kn Xn, Xn = r - r0 (tension > 0), break Xn > Xb
      shear spring        Fs = Ks Xs, Xs accumulated in the contact plane
      shear strength      Fs_max = Fs0 - mu_p Fn                        (5)
+     rate (extension)    dD/dt = (g - 1)/tau, g = max(Xn/Xb, |Fs|/Fs_max) (R1)
      macro -> micro      Eqs. (7)-(11) with d = r_i + r_j of each bond
 ------------------------------------------------------------------------- */
 
@@ -43,14 +44,15 @@ static constexpr double DT_FRACTION = 0.2;    // recommended dt = 0.2 sqrt(m_eff
 BondBPMMohr::BondBPMMohr(LAMMPS *_lmp) :
     BondBPM(_lmp), mode(nullptr), kn(nullptr), ks(nullptr), xb(nullptr), fs0(nullptr),
     mup(nullptr), E(nullptr), nu(nullptr), ft(nullptr), fc(nullptr), mu(nullptr),
-    betan(nullptr), betat(nullptr)
+    betan(nullptr), betat(nullptr), tau(nullptr), gmax(nullptr)
 {
   partial_flag = 1;
   writedata = 1;
   rot_flag = 0;
 
-  // history: [0] reference length r0, [1..3] shear displacement vector Xs
-  nhistory = 4;
+  // history: [0] reference length r0, [1..3] shear displacement vector Xs,
+  // [4] overstress damage D (rate keyword, Eq. R1)
+  nhistory = 5;
   update_flag = 1;
   id_fix_bond_history = utils::strdup("HISTORY_BPM_MOHR");
 
@@ -82,6 +84,8 @@ BondBPMMohr::~BondBPMMohr()
     memory->destroy(mu);
     memory->destroy(betan);
     memory->destroy(betat);
+    memory->destroy(tau);
+    memory->destroy(gmax);
   }
 }
 
@@ -138,13 +142,13 @@ double BondBPMMohr::store_bond(int n, int i, int j)
   double delz = x[i][2] - x[j][2];
   const double r = sqrt(delx * delx + dely * dely + delz * delz);
   bondstore[n][0] = r;
-  bondstore[n][1] = bondstore[n][2] = bondstore[n][3] = 0.0;
+  for (int k = 1; k < nhistory; k++) bondstore[n][k] = 0.0;
 
   if (i < atom->nlocal) {
     for (int m = 0; m < atom->num_bond[i]; m++) {
       if (atom->bond_atom[i][m] == tag[j]) {
         fix_bond_history->update_atom_value(i, m, 0, r);
-        for (int k = 1; k < 4; k++) fix_bond_history->update_atom_value(i, m, k, 0.0);
+        for (int k = 1; k < nhistory; k++) fix_bond_history->update_atom_value(i, m, k, 0.0);
       }
     }
   }
@@ -152,7 +156,7 @@ double BondBPMMohr::store_bond(int n, int i, int j)
     for (int m = 0; m < atom->num_bond[j]; m++) {
       if (atom->bond_atom[j][m] == tag[i]) {
         fix_bond_history->update_atom_value(j, m, 0, r);
-        for (int k = 1; k < 4; k++) fix_bond_history->update_atom_value(j, m, k, 0.0);
+        for (int k = 1; k < nhistory; k++) fix_bond_history->update_atom_value(j, m, k, 0.0);
       }
     }
   }
@@ -177,7 +181,7 @@ void BondBPMMohr::store_data()
       domain->minimum_image(delx, dely, delz);
       const double r = sqrt(delx * delx + dely * dely + delz * delz);
       fix_bond_history->update_atom_value(i, m, 0, r);
-      for (int k = 1; k < 4; k++) fix_bond_history->update_atom_value(i, m, k, 0.0);
+      for (int k = 1; k < nhistory; k++) fix_bond_history->update_atom_value(i, m, k, 0.0);
     }
   }
   fix_bond_history->post_neighbor();
@@ -272,10 +276,25 @@ void BondBPMMohr::compute(int eflag, int vflag)
     if (break_flag) {
       int failure = 0;
       const double fsmax = fs0_b - mup_b * fn;
-      if (xn > xb_b)
-        failure = TENSION;
-      else if (fsmax <= 0.0 ? s2 > 0.0 || fsmax < 0.0 : ks_b * ks_b * s2 > fsmax * fsmax)
-        failure = SHEAR;
+      const bool over_t = xn > xb_b;
+      const bool over_s = fsmax <= 0.0 ? s2 > 0.0 || fsmax < 0.0 : ks_b * ks_b * s2 > fsmax * fsmax;
+      if (tau[type] <= 0.0) {
+        if (over_t)
+          failure = TENSION;
+        else if (over_s)
+          failure = SHEAR;
+      } else if (over_t || over_s) {
+        // rate keyword: a bond beyond its static strength breaks only once the
+        // overstress g = max(Xn/Xb, |Fs|/Fs_max) has lasted long enough,
+        //   dD/dt = (g - 1) / tau,  break at D >= 1 or at g > gmax        (R1)
+        // (for a constant stretch rate: strength factor 1 + sqrt(2 tau rate / eps_b))
+        const double gt = xn / xb_b;
+        const double gs = fsmax > 0.0 ? ks_b * sqrt(s2) / fsmax : INFINITY;
+        const double g = MAX(gt, gs);
+        if (shearupdate && std::isfinite(g)) hist[4] += (g - 1.0) * dt / tau[type];
+        if (!std::isfinite(g) || hist[4] >= 1.0 || (gmax[type] > 0.0 && g > gmax[type]))
+          failure = (gt >= gs) ? TENSION : SHEAR;
+      }
       if (failure) {
         break_mode = failure;
         break_fn = fn;
@@ -402,18 +421,21 @@ void BondBPMMohr::allocate()
   memory->create(mu, np1, "bond:mu");
   memory->create(betan, np1, "bond:betan");
   memory->create(betat, np1, "bond:betat");
+  memory->create(tau, np1, "bond:tau");
+  memory->create(gmax, np1, "bond:gmax");
   for (int i = 1; i < np1; i++) {
     setflag[i] = 0;
     mode[i] = MICRO;
     kn[i] = ks[i] = xb[i] = fs0[i] = mup[i] = 0.0;
     E[i] = nu[i] = ft[i] = fc[i] = mu[i] = 0.0;
     betan[i] = betat[i] = 0.0;
+    tau[i] = gmax[i] = 0.0;
   }
 }
 
 /* ----------------------------------------------------------------------
-   bond_coeff N micro Kn Ks Xb Fs0 mu_p [damp beta_n beta_t]
-   bond_coeff N macro E nu ft fc mu     [damp beta_n beta_t]
+   bond_coeff N micro Kn Ks Xb Fs0 mu_p [damp beta_n beta_t] [rate tau gmax]
+   bond_coeff N macro E nu ft fc mu     [damp beta_n beta_t] [rate tau gmax]
 ------------------------------------------------------------------------- */
 
 void BondBPMMohr::coeff(int narg, char **arg)
@@ -424,7 +446,7 @@ void BondBPMMohr::coeff(int narg, char **arg)
   int ilo, ihi;
   utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
 
-  const auto c = MohrCommon::parse_coeff(lmp, "bond_coeff bpm/mohr", 5, narg - 1, &arg[1]);
+  const auto c = MohrCommon::parse_coeff(lmp, "bond_coeff bpm/mohr", 5, narg - 1, &arg[1], false, true);
   const int m = c.mode;
   const double *val = c.val;
   const double bn = c.beta_n, bt = c.beta_t;
@@ -472,6 +494,8 @@ void BondBPMMohr::coeff(int narg, char **arg)
     }
     betan[i] = bn;
     betat[i] = bt;
+    tau[i] = c.tau;
+    gmax[i] = c.gmax;
     setflag[i] = 1;
     count++;
   }
@@ -606,7 +630,7 @@ void BondBPMMohr::write_restart(FILE *fp)
   fwrite(&break_flag, sizeof(int), 1, fp);
   const int nt = atom->nbondtypes;
   fwrite(&mode[1], sizeof(int), nt, fp);
-  for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat})
+  for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax})
     fwrite(&a[1], sizeof(double), nt, fp);
   fwrite(nbroken_global, sizeof(double), 3, fp);
 }
@@ -621,7 +645,7 @@ void BondBPMMohr::read_restart(FILE *fp)
   if (comm->me == 0) {
     utils::sfread(FLERR, &break_flag, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &mode[1], sizeof(int), nt, fp, nullptr, error);
-    for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat})
+    for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax})
       utils::sfread(FLERR, &a[1], sizeof(double), nt, fp, nullptr, error);
     utils::sfread(FLERR, nbroken_local, sizeof(double), 3, fp, nullptr, error);
   } else {
@@ -629,7 +653,7 @@ void BondBPMMohr::read_restart(FILE *fp)
   }
   MPI_Bcast(&break_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&mode[1], nt, MPI_INT, 0, world);
-  for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat})
+  for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax})
     MPI_Bcast(&a[1], nt, MPI_DOUBLE, 0, world);
   for (int i = 1; i <= nt; i++) setflag[i] = 1;
 }
@@ -640,11 +664,13 @@ void BondBPMMohr::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->nbondtypes; i++) {
     if (mode[i] == MACRO)
-      fprintf(fp, "%d macro %.15g %.15g %.15g %.15g %.15g damp %.15g %.15g\n", i, E[i], nu[i], ft[i],
+      fprintf(fp, "%d macro %.15g %.15g %.15g %.15g %.15g damp %.15g %.15g", i, E[i], nu[i], ft[i],
               fc[i], mu[i], betan[i], betat[i]);
     else
-      fprintf(fp, "%d micro %.15g %.15g %.15g %.15g %.15g damp %.15g %.15g\n", i, kn[i], ks[i], xb[i],
+      fprintf(fp, "%d micro %.15g %.15g %.15g %.15g %.15g damp %.15g %.15g", i, kn[i], ks[i], xb[i],
               fs0[i], mup[i], betan[i], betat[i]);
+    if (tau[i] > 0.0) fprintf(fp, " rate %.15g %.15g", tau[i], gmax[i]);
+    fprintf(fp, "\n");
   }
 }
 
@@ -691,6 +717,8 @@ void *BondBPMMohr::extract(const char *str, int &dim)
   if (strcmp(str, "fs0") == 0) return (void *) fs0;
   if (strcmp(str, "mu_p") == 0) return (void *) mup;
   if (strcmp(str, "mode") == 0) return (void *) mode;
+  if (strcmp(str, "tau") == 0) return (void *) tau;
+  if (strcmp(str, "gmax") == 0) return (void *) gmax;
   dim = 0;
   if (strcmp(str, "nbroken_local") == 0) return (void *) nbroken_local;
   if (strcmp(str, "omega2_max") == 0) return (void *) &omega2_max;

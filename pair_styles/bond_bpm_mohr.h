@@ -45,6 +45,7 @@ class BondBPMMohr : public BondBPM {
   double *kn, *ks, *xb, *fs0, *mup;             // micro values, or per-unit-d scaling (MACRO)
   double *E, *nu, *ft, *fc, *mu;                // macro inputs (MACRO only, for restart/data)
   double *betan, *betat;                        // damping ratios
+  double *tau, *gmax;                           // rate: overstress time [s] (0: off), cap (0: none)
   int rot_flag;                                 // particles carry omega/torque
 
   // state of the bond being broken, read by the pack functions

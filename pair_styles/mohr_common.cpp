@@ -14,7 +14,7 @@
 using namespace LAMMPS_NS;
 
 MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int nvalues, int narg,
-                                              char **arg, bool allow_friction)
+                                              char **arg, bool allow_friction, bool allow_rate)
 {
   Error *error = lmp->error;
   CoeffArgs c;
@@ -45,6 +45,14 @@ MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int 
       if (c.friction < 0.0)
         error->all(FLERR, "Illegal {}: sliding friction mu_c = {} must be >= 0", cmd, c.friction);
       iarg += 2;
+    } else if (allow_rate && strcmp(arg[iarg], "rate") == 0) {
+      if (iarg + 3 > narg) error->all(FLERR, "Illegal {}: rate needs two values (tau gmax)", cmd);
+      c.tau = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      c.gmax = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (c.tau < 0.0) error->all(FLERR, "Illegal {}: rate tau = {} s must be >= 0", cmd, c.tau);
+      if (c.gmax != 0.0 && c.gmax <= 1.0)
+        error->all(FLERR, "Illegal {}: rate gmax = {} must be > 1 (or 0: no cap)", cmd, c.gmax);
+      iarg += 3;
     } else
       error->all(FLERR, "Illegal {}: unknown keyword '{}'", cmd, arg[iarg]);
   }

@@ -21,13 +21,16 @@ struct CoeffArgs {
   double val[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   double beta_n = 0.0, beta_t = 0.0;
   double friction = -1.0;    // `friction mu_c` (pair only); < 0: not given
+  double tau = 0.0;          // `rate tau gmax` (bond only): overstress time [s]; 0: off
+  double gmax = 0.0;         // largest overstress ratio; 0: no cap
 };
 
-// Parse arg[0] = micro|macro, arg[1..nvalues], then optional `damp bn bt`
-// and, where allow_friction is true, `friction mu_c`.
+// Parse arg[0] = micro|macro, arg[1..nvalues], then optional `damp bn bt`,
+// where allow_friction is true `friction mu_c`, where allow_rate is true
+// `rate tau gmax`.
 // `cmd` names the command in error messages (e.g. "bond_coeff bpm/mohr").
 CoeffArgs parse_coeff(LAMMPS *lmp, const char *cmd, int nvalues, int narg, char **arg,
-                      bool allow_friction = false);
+                      bool allow_friction = false, bool allow_rate = false);
 
 // Tangential relative velocity of the contact point of spheres 1 and 2 with
 // lever arms a1, a2 along the unit normal n (from 2 to 1):

@@ -132,6 +132,54 @@ TEST_F(BondMohrTest, BreaksOnFirstStepBeyondXb)
   EXPECT_EQ(fx(1), 0.0);
 }
 
+TEST_F(BondMohrTest, RateDelaysBreakUntilOverstressDamageReachesOne)
+{
+  // rate tau gmax, Eq. (R1): beyond Xb the bond survives while
+  // D = sum over steps of (Xn/Xb - 1) dt / tau stays below 1; Xn(k) = v dt k
+  const double dt = 1e-6, v = 0.1, tau = 1e-6;
+  int kbreak = 0;
+  double dmg = 0.0;
+  for (int k = 1; k < 100 && kbreak == 0; k++) {
+    const double g = v * dt * k / XB;
+    if (g > 1.0) dmg += (g - 1.0) * dt / tau;
+    if (dmg >= 1.0) kbreak = k;
+  }
+  ASSERT_GT(kbreak, 7) << "the hand sum should outlast the static break at step 7";
+  const std::string micro = "bond_coeff 1 micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(XB) +
+      " " + fmtd(FS0) + " " + fmtd(MUP);
+  two_particles(micro + " rate " + fmtd(tau) + " 0", dt);
+  commands({"group one id 1", "group two id 2", "fix hold one move linear 0 0 0",
+            "fix pull two move linear " + fmtd(v) + " 0 0"});
+  command("run " + std::to_string(kbreak - 1));
+  EXPECT_EQ(broken(0), 0.0) << "broke before the overstress damage reached 1";
+  // still bonded beyond Xb: the spring carries Kn Xn above the static strength
+  EXPECT_NEAR(fx(1), KN * v * dt * (kbreak - 1), 1e-6 * KN * v * dt * kbreak);
+  command("run 1");
+  EXPECT_EQ(broken(0), 1.0) << "did not break on step " << kbreak;
+  EXPECT_EQ(broken(1), 1.0);    // tension
+}
+
+TEST_F(BondMohrTest, RateCapBreaksAtGmax)
+{
+  // tau so long that D never reaches 1: the bond breaks on the first step with
+  // Xn / Xb > gmax = 1.3, i.e. Xn > 8.02e-7: step 9 at 1e-7 per step
+  const std::string micro = "bond_coeff 1 micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(XB) +
+      " " + fmtd(FS0) + " " + fmtd(MUP);
+  two_particles(micro + " rate 1.0 1.3", 1e-6);
+  commands({"group one id 1", "group two id 2", "fix hold one move linear 0 0 0",
+            "fix pull two move linear 0.1 0 0"});
+  command("run 8");
+  EXPECT_EQ(broken(0), 0.0);
+  command("run 1");
+  EXPECT_EQ(broken(0), 1.0);
+  // the coefficients are kept per bond type
+  auto *tau = static_cast<double *>(lmp->force->bond->extract("tau", dim));
+  auto *gmax = static_cast<double *>(lmp->force->bond->extract("gmax", dim));
+  ASSERT_NE(tau, nullptr);
+  EXPECT_EQ(tau[1], 1.0);
+  EXPECT_EQ(gmax[1], 1.3);
+}
+
 TEST_F(BondMohrTest, ShearBreaksAtMohrCoulombStrength)
 {
   // compress by c (Fn = -Kn c), then slide atom 2 along y at v:
@@ -233,6 +281,10 @@ TEST_F(BondMohrTest, BadInput)
   TEST_FAILURE("sliding friction mu_c = -0.2 must be >= 0", command("pair_coeff * * macro 30e9 0.15 0.5 friction -0.2"));
   TEST_FAILURE("friction needs one value \\(mu_c\\)", command("pair_coeff * * micro 1 1 0.1 friction"));
   TEST_FAILURE("unknown keyword 'friction'", command("bond_coeff 1 micro 1 1 1 1 0.1 friction 0.5"));
+  TEST_FAILURE("rate tau = -1 s must be >= 0", command("bond_coeff 1 micro 1 1 1 1 0.1 rate -1 0"));
+  TEST_FAILURE("rate gmax = 0.5 must be > 1 \\(or 0: no cap\\)", command("bond_coeff 1 micro 1 1 1 1 0.1 rate 1e-6 0.5"));
+  TEST_FAILURE("rate needs two values \\(tau gmax\\)", command("bond_coeff 1 micro 1 1 1 1 0.1 rate 1e-6"));
+  TEST_FAILURE("unknown keyword 'rate'", command("pair_coeff * * micro 1 1 0.1 rate 1e-6 0"));
 
   TEST_FAILURE("cannot find group ID 'nogroup'", command("create_bonds/gap all nogroup 1 0.01"));
   TEST_FAILURE("bond type 2 is out of range", command("create_bonds/gap all all 2 0.01"));
