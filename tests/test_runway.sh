@@ -64,4 +64,7 @@ expect_error "is 0.4599 m deep, not hc \+ hs = 0.7 m" -var hc 0.3 -var pack "$wo
 # the parameters file's c_muc reaches pair_coeff mohr/contact's friction keyword
 { cat "$decks/calibration/concrete_calibrated.params"; echo "variable c_muc index -0.2"; } > muc.params
 expect_error "pair_coeff mohr/contact: sliding friction mu_c = -0.2 must be >= 0" -var concrete "$work/muc.params"
+# and its c_tau / c_gmax reach bond_coeff bpm/mohr's rate keyword
+{ cat "$decks/calibration/concrete_calibrated.params"; echo "variable c_tau index 1e-5"; echo "variable c_gmax index 0.5"; } > tau.params
+expect_error "bond_coeff bpm/mohr: rate gmax = 0.5 must be > 1" -var concrete "$work/tau.params"
 exit $status
