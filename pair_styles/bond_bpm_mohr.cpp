@@ -277,23 +277,29 @@ void BondBPMMohr::compute(int eflag, int vflag)
       int failure = 0;
       const double fsmax = fs0_b - mup_b * fn;
       const bool over_t = xn > xb_b;
-      const bool over_s = fsmax <= 0.0 ? s2 > 0.0 || fsmax < 0.0 : ks_b * ks_b * s2 > fsmax * fsmax;
+      // evaluated only where the outcome needs it
+      auto over_s = [&]() {
+        return fsmax <= 0.0 ? s2 > 0.0 || fsmax < 0.0 : ks_b * ks_b * s2 > fsmax * fsmax;
+      };
       if (tau[type] <= 0.0) {
         if (over_t)
           failure = TENSION;
-        else if (over_s)
+        else if (over_s())
           failure = SHEAR;
-      } else if (over_t || over_s) {
+      } else {
         // rate keyword: a bond beyond its static strength breaks only once the
         // overstress g = max(Xn/Xb, |Fs|/Fs_max) has lasted long enough,
         //   dD/dt = (g - 1) / tau,  break at D >= 1 or at g > gmax        (R1)
         // (for a constant stretch rate: strength factor 1 + sqrt(2 tau rate / eps_b))
-        const double gt = xn / xb_b;
-        const double gs = fsmax > 0.0 ? ks_b * sqrt(s2) / fsmax : INFINITY;
-        const double g = MAX(gt, gs);
-        if (shearupdate && std::isfinite(g)) hist[4] += (g - 1.0) * dt / tau[type];
-        if (!std::isfinite(g) || hist[4] >= 1.0 || (gmax[type] > 0.0 && g > gmax[type]))
-          failure = (gt >= gs) ? TENSION : SHEAR;
+        const bool shear = over_s();
+        if (over_t || shear) {
+          const double gt = xn / xb_b;
+          const double gs = !shear ? 0.0 : fsmax > 0.0 ? ks_b * sqrt(s2) / fsmax : INFINITY;
+          const double g = MAX(gt, gs);
+          if (shearupdate && std::isfinite(g)) hist[4] += (g - 1.0) * dt / tau[type];
+          if (!std::isfinite(g) || hist[4] >= 1.0 || (gmax[type] > 0.0 && g > gmax[type]))
+            failure = (gt >= gs) ? TENSION : SHEAR;
+        }
       }
       if (failure) {
         break_mode = failure;

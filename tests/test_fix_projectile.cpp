@@ -20,6 +20,15 @@ class FixProjectileTest : public LAMMPSTest {
     return static_cast<double *>(lmp->modify->get_fix_by_id("p")->extract(name, dim));
   }
   double out(int i) { return lmp->modify->get_fix_by_id("p")->compute_vector(i); }
+  // a fresh instance for init checks: one atom of atom_style at (0, 0, z) in
+  // a 2 m box in SI units, pair_style zero
+  void bare_atom(const std::string &atom_style, const std::string &boundary = "f f f", double z = 0.0)
+  {
+    commands({"clear", "units si", "atom_style " + atom_style, "boundary " + boundary,
+              "region box block -1 1 -1 1 -1 1", "create_box 1 box",
+              "create_atoms 1 single 0 0 " + fmtd(z), "pair_style zero 1.0", "pair_coeff * *"});
+    if (atom_style == "atomic") command("mass 1 1");
+  }
 };
 
 TEST_F(FixProjectileTest, PenaltyForceIsStiffnessTimesOverlap)
@@ -160,10 +169,8 @@ TEST_F(FixProjectileTest, InitChecks)
             "create_box 1 box", "create_atoms 1 single 0 0 -0.5", "pair_style zero 1.0", "pair_coeff * *",
             "fix p all projectile nose flat caliber 0.1 length 0.2 mass 1 tip 0 0 0 kn 1e5"});
   TEST_FAILURE("requires units si", command("run 0"));
-  command("clear");
-  commands({"units si", "atom_style sphere", "boundary f f f", "region box block -1 1 -1 1 -1 1",
-            "create_box 1 box", "create_atoms 1 single 0 0 -0.5", "pair_style zero 1.0", "pair_coeff * *",
-            "fix p all projectile nose flat caliber 0.1 length 0.2 mass 1 tip 0 0 0"});
+  bare_atom("sphere", "f f f", -0.5);
+  command("fix p all projectile nose flat caliber 0.1 length 0.2 mass 1 tip 0 0 0");
   TEST_FAILURE("no kn given and pair style zero", command("run 0"));
 }
 
@@ -261,10 +268,8 @@ TEST_F(FixProjectileTest, RestartForcesBadInput)
   TEST_FAILURE("must use group all, not one", command("fix k one restart/forces"));
   commands({"fix k all restart/forces", "fix p all projectile nose flat caliber 0.1 length 0.2 mass 1 tip 0 0 0.5"});
   TEST_FAILURE("must be defined after fix p \\(style projectile\\), which adds forces", command("run 0"));
-  command("clear");
-  commands({"units si", "atom_style atomic", "boundary f f f", "region box block -1 1 -1 1 -1 1", "create_box 1 box",
-            "create_atoms 1 single 0 0 0", "mass 1 1", "pair_style zero 1.0", "pair_coeff * *",
-            "fix k all restart/forces"});
+  bare_atom("atomic");
+  command("fix k all restart/forces");
   TEST_FAILURE("needs per-atom torque", command("run 0"));
 }
 
@@ -289,14 +294,10 @@ TEST_F(FixProjectileTest, WallServoBadInput)
   TEST_FAILURE("face mode 'moving' must be servo, fixed, velocity or off", command(f + "kn 1e6 face zhi moving"));
   commands({"group none id 99", "fix w none wall/servo kn 1e6 face zlo fixed"});
   TEST_FAILURE("group none has no atoms", command("run 0"));
-  command("clear");
-  commands({"units si", "atom_style atomic", "boundary f f f", "region box block -1 1 -1 1 -1 1", "create_box 1 box",
-            "create_atoms 1 single 0 0 0", "mass 1 1", "pair_style zero 1.0", "pair_coeff * *",
-            "fix w all wall/servo kn 1e6 face zlo fixed"});
+  bare_atom("atomic");
+  command("fix w all wall/servo kn 1e6 face zlo fixed");
   TEST_FAILURE("requires per-atom radius", command("run 0"));
-  command("clear");
-  commands({"units si", "atom_style sphere", "boundary p f f", "region box block -1 1 -1 1 -1 1", "create_box 1 box",
-            "create_atoms 1 single 0 0 0", "pair_style zero 1.0", "pair_coeff * *",
-            "fix w all wall/servo kn 1e6 face xhi fixed"});
+  bare_atom("sphere", "p f f");
+  command("fix w all wall/servo kn 1e6 face xhi fixed");
   TEST_FAILURE("face xhi is on the periodic dimension x; make it off or the boundary non-periodic", command("run 0"));
 }
