@@ -7,6 +7,9 @@
      shear spring        Fs = Ks Xs, Xs accumulated in the contact plane
      shear strength      Fs_max = Fs0 - mu_p Fn                        (5)
      rate (extension)    dD/dt = (g - 1)/tau, g = max(Xn/Xb, |Fs|/Fs_max) (R1)
+     soften (extension)  force (1 - w) F_elastic, kappa = max over time of g,
+                         1 - w = (gc - kappa) / ((gc - 1) kappa), break at kappa >= gc,
+                         gc = Gf d^2 / (2 Kn Xb^2)                    (S1)-(S3)
      macro -> micro      Eqs. (7)-(11) with d = r_i + r_j of each bond
 ------------------------------------------------------------------------- */
 
@@ -37,6 +40,7 @@ using MohrCommon::MACRO;
 using MohrCommon::MICRO;
 
 static constexpr double EPSILON = 1e-10;
+static constexpr double BIG = 1e300;
 static constexpr double DT_FRACTION = 0.2;    // recommended dt = 0.2 sqrt(m_eff / Kn)_min
 
 /* ---------------------------------------------------------------------- */
@@ -44,14 +48,15 @@ static constexpr double DT_FRACTION = 0.2;    // recommended dt = 0.2 sqrt(m_eff
 BondBPMMohr::BondBPMMohr(LAMMPS *_lmp) :
     BondBPM(_lmp), mode(nullptr), kn(nullptr), ks(nullptr), xb(nullptr), fs0(nullptr),
     mup(nullptr), E(nullptr), nu(nullptr), ft(nullptr), fc(nullptr), mu(nullptr),
-    betan(nullptr), betat(nullptr), tau(nullptr), gmax(nullptr)
+    betan(nullptr), betat(nullptr), tau(nullptr), gmax(nullptr), gf(nullptr)
 {
   partial_flag = 1;
   writedata = 1;
   rot_flag = 0;
 
   // history: [0] reference length r0, [1..3] shear displacement vector Xs,
-  // [4] overstress damage D (rate keyword, Eq. R1)
+  // [4] overstress damage D (rate keyword, Eq. R1) or the largest overstress
+  // ratio kappa reached (soften keyword, Eq. S2)
   nhistory = 5;
   update_flag = 1;
   id_fix_bond_history = utils::strdup("HISTORY_BPM_MOHR");
@@ -86,6 +91,7 @@ BondBPMMohr::~BondBPMMohr()
     memory->destroy(betat);
     memory->destroy(tau);
     memory->destroy(gmax);
+    memory->destroy(gf);
   }
 }
 
@@ -125,6 +131,19 @@ inline double BondBPMMohr::reduced_mass(int i, int j) const
     mj = atom->mass[atom->type[j]];
   }
   return mi * mj / (mi + mj);
+}
+
+/* ----------------------------------------------------------------------
+   soften: ductility gc = Xc / Xb of one bond, Eq. (S1). A crack plane of
+   unit area is crossed by 4 / d^2 bonds (a face-centred cubic packing of
+   spacing d, (100) plane), each dissipating 0.5 Kn Xb Xc on its linear
+   softening branch: 4 / d^2 * 0.5 Kn Xb Xc = Gf  =>  Xc = Gf d^2 / (2 Kn Xb)
+------------------------------------------------------------------------- */
+
+inline double BondBPMMohr::soft_ratio(int t, int i, int j, double kn_b, double xb_b) const
+{
+  const double d = atom->radius[i] + atom->radius[j];
+  return gf[t] * d * d / (2.0 * kn_b * xb_b * xb_b);
 }
 
 /* ----------------------------------------------------------------------
@@ -273,6 +292,7 @@ void BondBPMMohr::compute(int eflag, int vflag)
 
     // failure: tension first (Xn > Xb), then Mohr-Coulomb shear, Eq. (5):
     // |Fs| > Fs_max = Fs0 - mu_p Fn, compared squared (no sqrt per bond)
+    double keep = 1.0;    // soften: 1 - w of Eq. (S2), scales tension and shear
     if (break_flag) {
       int failure = 0;
       const double fsmax = fs0_b - mup_b * fn;
@@ -281,7 +301,29 @@ void BondBPMMohr::compute(int eflag, int vflag)
       auto over_s = [&]() {
         return fsmax <= 0.0 ? s2 > 0.0 || fsmax < 0.0 : ks_b * ks_b * s2 > fsmax * fsmax;
       };
-      if (tau[type] <= 0.0) {
+      const double gc = gf[type] > 0.0 ? soft_ratio(type, i1, i2, kn_b, xb_b) : 0.0;
+      if (gc > 1.0) {
+        // soften keyword: the overstress ratio g = max(Xn/Xb, |Fs|/Fs_max) of the
+        // elastic forces drives a damage w on a linear softening envelope:
+        //   kappa = max over time of g                                     (S2)
+        //   1 - w = (gc - kappa) / ((gc - 1) kappa) for kappa > 1,         (S2)
+        // so the force on the envelope falls linearly from the strength at g = 1
+        // to zero at g = gc, where the bond breaks; unloading is secant (S3)
+        double kappa = hist[4];
+        const bool shear = over_s();
+        if (over_t || shear) {
+          const double gt = xn / xb_b;
+          const double gs = !shear ? 0.0 : fsmax > 0.0 ? ks_b * sqrt(s2) / fsmax : INFINITY;
+          const double g = MAX(gt, gs);
+          if (!(g < gc))
+            failure = (gt >= gs) ? TENSION : SHEAR;
+          else if (g > kappa) {
+            kappa = g;
+            if (shearupdate) hist[4] = g;
+          }
+        }
+        if (!failure && kappa > 1.0) keep = (gc - kappa) / ((gc - 1.0) * kappa);
+      } else if (tau[type] <= 0.0) {
         if (over_t)
           failure = TENSION;
         else if (over_s())
@@ -321,13 +363,16 @@ void BondBPMMohr::compute(int eflag, int vflag)
       hist[3] = sz;
     }
 
-    // normal force on i1 along n, with optional damping gamma = 2 beta sqrt(K m_eff)
-    double fnorm = -fn;
-    double ftx = -ks_b * sx, fty = -ks_b * sy, ftz = -ks_b * sz;
+    // normal force on i1 along n, with optional damping gamma = 2 beta sqrt(K m_eff);
+    // a softened bond (keep < 1) carries keep x the tension, the shear and the
+    // damping; compression is not softened (a closed crack bears load)      (S3)
+    const double keep_n = xn > 0.0 ? keep : 1.0;
+    double fnorm = -keep_n * fn;
+    double ftx = -keep * ks_b * sx, fty = -keep * ks_b * sy, ftz = -keep * ks_b * sz;
     if (betan[type] > 0.0 || betat[type] > 0.0) {
       const double meff = reduced_mass(i1, i2);
-      fnorm -= 2.0 * betan[type] * sqrt(kn_b * meff) * vn;
-      const double gt = 2.0 * betat[type] * sqrt(ks_b * meff);
+      fnorm -= keep * 2.0 * betan[type] * sqrt(kn_b * meff) * vn;
+      const double gt = keep * 2.0 * betat[type] * sqrt(ks_b * meff);
       ftx -= gt * vtx;
       fty -= gt * vty;
       ftz -= gt * vtz;
@@ -363,7 +408,7 @@ void BondBPMMohr::compute(int eflag, int vflag)
     }
 
     if (evflag) {
-      const double ebond = 0.5 * kn_b * xn * xn + 0.5 * ks_b * s2;
+      const double ebond = 0.5 * keep_n * kn_b * xn * xn + 0.5 * keep * ks_b * s2;
       ev_tally_xyz(i1, i2, nlocal, newton_bond, ebond, fx, fy, fz, delx, dely, delz);
     }
   }
@@ -429,19 +474,20 @@ void BondBPMMohr::allocate()
   memory->create(betat, np1, "bond:betat");
   memory->create(tau, np1, "bond:tau");
   memory->create(gmax, np1, "bond:gmax");
+  memory->create(gf, np1, "bond:gf");
   for (int i = 1; i < np1; i++) {
     setflag[i] = 0;
     mode[i] = MICRO;
     kn[i] = ks[i] = xb[i] = fs0[i] = mup[i] = 0.0;
     E[i] = nu[i] = ft[i] = fc[i] = mu[i] = 0.0;
     betan[i] = betat[i] = 0.0;
-    tau[i] = gmax[i] = 0.0;
+    tau[i] = gmax[i] = gf[i] = 0.0;
   }
 }
 
 /* ----------------------------------------------------------------------
-   bond_coeff N micro Kn Ks Xb Fs0 mu_p [damp beta_n beta_t] [rate tau gmax]
-   bond_coeff N macro E nu ft fc mu     [damp beta_n beta_t] [rate tau gmax]
+   bond_coeff N micro Kn Ks Xb Fs0 mu_p [damp beta_n beta_t] [rate tau gmax | soften Gf]
+   bond_coeff N macro E nu ft fc mu     [damp beta_n beta_t] [rate tau gmax | soften Gf]
 ------------------------------------------------------------------------- */
 
 void BondBPMMohr::coeff(int narg, char **arg)
@@ -456,6 +502,9 @@ void BondBPMMohr::coeff(int narg, char **arg)
   const int m = c.mode;
   const double *val = c.val;
   const double bn = c.beta_n, bt = c.beta_t;
+  if (c.tau > 0.0 && c.gf > 0.0)
+    error->all(FLERR, "Illegal bond_coeff bpm/mohr: rate and soften cannot be combined (both use the "
+               "bond's damage history)");
 
   runwaydem::MicroScaling s;
   if (m == MICRO) {
@@ -502,6 +551,7 @@ void BondBPMMohr::coeff(int narg, char **arg)
     betat[i] = bt;
     tau[i] = c.tau;
     gmax[i] = c.gmax;
+    gf[i] = c.gf;
     setflag[i] = 1;
     count++;
   }
@@ -521,11 +571,11 @@ void BondBPMMohr::init_style()
 
   bool need_radius = false;
   for (int i = 1; i <= atom->nbondtypes; i++)
-    if (setflag[i] && mode[i] == MACRO) need_radius = true;
+    if (setflag[i] && (mode[i] == MACRO || gf[i] > 0.0)) need_radius = true;
   if (need_radius && !atom->radius_flag)
     error->all(FLERR,
-               "Bond bpm/mohr macro coefficients need per-atom radius (atom style sphere or "
-               "bpm/sphere)");
+               "Bond bpm/mohr macro coefficients and soften need per-atom radius (atom style "
+               "sphere or bpm/sphere)");
 
   rot_flag = (atom->omega_flag && atom->torque_flag) ? 1 : 0;
   sync_counts();
@@ -535,9 +585,19 @@ void BondBPMMohr::init_style()
   // communication cutoff: a bond can stretch by at most Xb before it breaks;
   // the relative stretch Xb/r0 is largest for the smallest bonds, which in
   // macro mode equals xb1 (Xb = xb1 d, r0 >= about d/2 for a dense packing)
+  // (soften: up to gc Xb, gc of Eq. (S1) largest for the smallest bond d)
+  double rmin_local = BIG, rmin = BIG;
+  if (atom->radius_flag)
+    for (int i = 0; i < atom->nlocal; i++) rmin_local = MIN(rmin_local, atom->radius[i]);
+  MPI_Allreduce(&rmin_local, &rmin, 1, MPI_DOUBLE, MPI_MIN, world);
   for (int i = 1; i <= atom->nbondtypes; i++) {
     if (!setflag[i]) continue;
-    const double stretch = (mode[i] == MACRO) ? 1.0 + 2.0 * xb[i] : 1.0;
+    double stretch = (mode[i] == MACRO) ? 1.0 + 2.0 * xb[i] : 1.0;
+    if (mode[i] == MACRO && gf[i] > 0.0 && rmin < BIG) {
+      const double d = 2.0 * rmin;
+      const double gc = gf[i] / (2.0 * kn[i] * xb[i] * xb[i] * d);    // (S1), Kn = kn d, Xb = xb d
+      stretch = 1.0 + 2.0 * xb[i] * MAX(1.0, gc);
+    }
     if (stretch > max_stretch) max_stretch = stretch;
   }
 }
@@ -636,7 +696,7 @@ void BondBPMMohr::write_restart(FILE *fp)
   fwrite(&break_flag, sizeof(int), 1, fp);
   const int nt = atom->nbondtypes;
   fwrite(&mode[1], sizeof(int), nt, fp);
-  for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax})
+  for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax, gf})
     fwrite(&a[1], sizeof(double), nt, fp);
   fwrite(nbroken_global, sizeof(double), 3, fp);
 }
@@ -651,7 +711,7 @@ void BondBPMMohr::read_restart(FILE *fp)
   if (comm->me == 0) {
     utils::sfread(FLERR, &break_flag, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &mode[1], sizeof(int), nt, fp, nullptr, error);
-    for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax})
+    for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax, gf})
       utils::sfread(FLERR, &a[1], sizeof(double), nt, fp, nullptr, error);
     utils::sfread(FLERR, nbroken_local, sizeof(double), 3, fp, nullptr, error);
   } else {
@@ -659,7 +719,7 @@ void BondBPMMohr::read_restart(FILE *fp)
   }
   MPI_Bcast(&break_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&mode[1], nt, MPI_INT, 0, world);
-  for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax})
+  for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax, gf})
     MPI_Bcast(&a[1], nt, MPI_DOUBLE, 0, world);
   for (int i = 1; i <= nt; i++) setflag[i] = 1;
 }
@@ -676,6 +736,7 @@ void BondBPMMohr::write_data(FILE *fp)
       fprintf(fp, "%d micro %.15g %.15g %.15g %.15g %.15g damp %.15g %.15g", i, kn[i], ks[i], xb[i],
               fs0[i], mup[i], betan[i], betat[i]);
     if (tau[i] > 0.0) fprintf(fp, " rate %.15g %.15g", tau[i], gmax[i]);
+    if (gf[i] > 0.0) fprintf(fp, " soften %.15g", gf[i]);
     fprintf(fp, "\n");
   }
 }
@@ -689,13 +750,14 @@ double BondBPMMohr::single(int type, double rsq, int i, int j, double &fforce)
   fforce = 0.0;
   if (type <= 0) return 0.0;
 
-  double r0 = 0.0, sx = 0.0, sy = 0.0, sz = 0.0;
+  double r0 = 0.0, sx = 0.0, sy = 0.0, sz = 0.0, kappa = 0.0;
   for (int m = 0; m < atom->num_bond[i]; m++) {
     if (atom->bond_atom[i][m] == atom->tag[j]) {
       r0 = fix_bond_history->get_atom_value(i, m, 0);
       sx = fix_bond_history->get_atom_value(i, m, 1);
       sy = fix_bond_history->get_atom_value(i, m, 2);
       sz = fix_bond_history->get_atom_value(i, m, 3);
+      kappa = fix_bond_history->get_atom_value(i, m, 4);
     }
   }
   double kn_b, ks_b, xb_b, fs0_b, mup_b;
@@ -703,13 +765,20 @@ double BondBPMMohr::single(int type, double rsq, int i, int j, double &fforce)
 
   const double r = sqrt(rsq);
   const double xn = r - r0;
-  fforce = -kn_b * xn / r;
+  // soften: the stored damage of Eq. (S2) (the force between steps, as compute())
+  double keep = 1.0;
+  if (break_flag && gf[type] > 0.0 && kappa > 1.0) {
+    const double gc = soft_ratio(type, i, j, kn_b, xb_b);
+    if (gc > 1.0) keep = MAX(0.0, (gc - kappa) / ((gc - 1.0) * kappa));
+  }
+  const double keep_n = xn > 0.0 ? keep : 1.0;
+  fforce = -keep_n * kn_b * xn / r;
   const double s2 = sx * sx + sy * sy + sz * sz;
 
   svector[0] = r0;
-  svector[1] = ks_b * sqrt(s2);                    // |Fs|
+  svector[1] = keep * ks_b * sqrt(s2);             // |Fs|
   svector[2] = fs0_b - mup_b * kn_b * xn;          // Fs_max, Eq. (5)
-  return 0.5 * kn_b * xn * xn + 0.5 * ks_b * s2;
+  return 0.5 * keep_n * kn_b * xn * xn + 0.5 * keep * ks_b * s2;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -725,6 +794,7 @@ void *BondBPMMohr::extract(const char *str, int &dim)
   if (strcmp(str, "mode") == 0) return (void *) mode;
   if (strcmp(str, "tau") == 0) return (void *) tau;
   if (strcmp(str, "gmax") == 0) return (void *) gmax;
+  if (strcmp(str, "gf") == 0) return (void *) gf;
   dim = 0;
   if (strcmp(str, "nbroken_local") == 0) return (void *) nbroken_local;
   if (strcmp(str, "omega2_max") == 0) return (void *) &omega2_max;

@@ -46,6 +46,7 @@ class BondBPMMohr : public BondBPM {
   double *E, *nu, *ft, *fc, *mu;                // macro inputs (MACRO only, for restart/data)
   double *betan, *betat;                        // damping ratios
   double *tau, *gmax;                           // rate: overstress time [s] (0: off), cap (0: none)
+  double *gf;                                   // soften: fracture energy [J/m^2] (0: brittle)
   int rot_flag;                                 // particles carry omega/torque
 
   // state of the bond being broken, read by the pack functions
@@ -56,6 +57,7 @@ class BondBPMMohr : public BondBPM {
   double store_bond(int, int, int);
   void bond_params(int, int, int, double &, double &, double &, double &, double &) const;
   double reduced_mass(int, int) const;
+  double soft_ratio(int, int, int, double, double) const;
   void timestep_advice();
   void sync_counts();
 

@@ -8,6 +8,7 @@
 #include "lammps.h"
 #include "utils.h"
 
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -53,6 +54,12 @@ MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int 
       if (c.gmax != 0.0 && c.gmax <= 1.0)
         error->all(FLERR, "Illegal {}: rate gmax = {} must be > 1 (or 0: no cap)", cmd, c.gmax);
       iarg += 3;
+    } else if (allow_rate && strcmp(arg[iarg], "soften") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Illegal {}: soften needs one value (Gf)", cmd);
+      c.gf = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(c.gf > 0.0) || !std::isfinite(c.gf))
+        error->all(FLERR, "Illegal {}: soften Gf = {} J/m^2 must be > 0", cmd, c.gf);
+      iarg += 2;
     } else
       error->all(FLERR, "Illegal {}: unknown keyword '{}'", cmd, arg[iarg]);
   }

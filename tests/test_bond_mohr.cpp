@@ -180,6 +180,73 @@ TEST_F(BondMohrTest, RateCapBreaksAtGmax)
   EXPECT_EQ(gmax[1], 1.3);
 }
 
+TEST_F(BondMohrTest, SoftenFollowsLinearEnvelopeAndBreaksAtGc)
+{
+  // soften Gf, Eqs. (S1)-(S3): gc = Gf d^2 / (2 Kn Xb^2) = 3 for d = D; pulled at
+  // 1e-7 per step the bond is on the softening branch from step 7 and breaks on
+  // the first step with Xn >= 3 Xb = 1.851e-6 (step 19)
+  const double gc = 3.0;
+  const double gf = gc * 2.0 * KN * XB * XB / (D * D);
+  const std::string micro = "bond_coeff 1 micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(XB) +
+      " " + fmtd(FS0) + " " + fmtd(MUP);
+  two_particles(micro + " soften " + fmtd(gf), 1e-6);
+  commands({"group one id 1", "group two id 2", "fix hold one move linear 0 0 0",
+            "fix pull two move linear 0.1 0 0"});
+  // the envelope by hand: Kn Xn up to Xb, then Kn Xb (gc - g) / (gc - 1), g = Xn / Xb
+  auto envelope = [&](double xn) {
+    const double g = xn / XB;
+    return g <= 1.0 ? KN * xn : KN * XB * (gc - g) / (gc - 1.0);
+  };
+  for (int k : {5, 12, 18}) {
+    command("run " + std::to_string(k == 5 ? 5 : k == 12 ? 7 : 6));
+    EXPECT_EQ(broken(0), 0.0) << "broke before Xn reached gc Xb (step " << k << ")";
+    EXPECT_NEAR(fx(1), envelope(1e-7 * k), 1e-6 * KN * XB) << "step " << k;
+  }
+  // unload to Xn = 0.6e-6 (kappa = 1.8e-6 / Xb): secant, F = F_env(kappa) Xn / (kappa Xb)
+  command("unfix pull");
+  command("displace_atoms two move " + fmtd(-1.2e-6) + " 0 0 units box");
+  command("run 0");
+  EXPECT_NEAR(fx(1), envelope(1.8e-6) * 0.6e-6 / 1.8e-6, 1e-6 * KN * XB);
+  EXPECT_NEAR(lmp->force->bond->energy, 0.5 * envelope(1.8e-6) * 0.6e-6 * 0.6e-6 / 1.8e-6,
+              1e-6 * KN * XB * XB);
+  // single() reports the same softened force: fforce * del on atom 1, del = -(D + xn)
+  {
+    const double r = D + 0.6e-6;
+    double fforce = 0.0;
+    lmp->force->bond->single(1, r * r, local(1), local(2), fforce);
+    EXPECT_NEAR(fforce * -r, fx(1), 1e-6 * KN * XB);
+  }
+  // a closed crack bears compression at the full stiffness (S3)
+  command("displace_atoms two move " + fmtd(-0.9e-6) + " 0 0 units box");
+  command("run 0");
+  EXPECT_NEAR(fx(1), -KN * 0.3e-6, 1e-6 * KN * XB);
+  // reload: the bond follows the secant back to kappa, then the envelope, and breaks at gc Xb
+  command("displace_atoms two move " + fmtd(0.3e-6 + 1.8e-6) + " 0 0 units box");
+  command("fix pull two move linear 0.1 0 0");
+  command("run 1");    // Xn = 1.9e-6 >= 1.851e-6
+  EXPECT_EQ(broken(0), 1.0) << "did not break at Xn >= gc Xb";
+  EXPECT_EQ(broken(1), 1.0);    // tension
+  auto *gfs = static_cast<double *>(lmp->force->bond->extract("gf", dim));
+  ASSERT_NE(gfs, nullptr);
+  EXPECT_EQ(gfs[1], gf);
+}
+
+TEST_F(BondMohrTest, SoftenBelowTheBrittleEnergyBreaksAtTheStrength)
+{
+  // Gf giving gc = 0.5 < 1: no softening branch, the bond breaks on step 7 as without soften
+  const double gf = 0.5 * 2.0 * KN * XB * XB / (D * D);
+  const std::string micro = "bond_coeff 1 micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(XB) +
+      " " + fmtd(FS0) + " " + fmtd(MUP);
+  two_particles(micro + " soften " + fmtd(gf), 1e-6);
+  commands({"group one id 1", "group two id 2", "fix hold one move linear 0 0 0",
+            "fix pull two move linear 0.1 0 0"});
+  command("run 6");
+  EXPECT_EQ(broken(0), 0.0);
+  EXPECT_NEAR(fx(1), KN * 6e-7, 1e-6 * KN * 6e-7);
+  command("run 1");
+  EXPECT_EQ(broken(0), 1.0);
+}
+
 TEST_F(BondMohrTest, ShearBreaksAtMohrCoulombStrength)
 {
   // compress by c (Fn = -Kn c), then slide atom 2 along y at v:
@@ -285,6 +352,10 @@ TEST_F(BondMohrTest, BadInput)
   TEST_FAILURE("rate gmax = 0.5 must be > 1 \\(or 0: no cap\\)", command("bond_coeff 1 micro 1 1 1 1 0.1 rate 1e-6 0.5"));
   TEST_FAILURE("rate needs two values \\(tau gmax\\)", command("bond_coeff 1 micro 1 1 1 1 0.1 rate 1e-6"));
   TEST_FAILURE("unknown keyword 'rate'", command("pair_coeff * * micro 1 1 0.1 rate 1e-6 0"));
+  TEST_FAILURE("soften Gf = -1 J/m\\^2 must be > 0", command("bond_coeff 1 micro 1 1 1 1 0.1 soften -1"));
+  TEST_FAILURE("soften needs one value \\(Gf\\)", command("bond_coeff 1 micro 1 1 1 1 0.1 soften"));
+  TEST_FAILURE("rate and soften cannot be combined", command("bond_coeff 1 micro 1 1 1 1 0.1 rate 1e-6 0 soften 100"));
+  TEST_FAILURE("unknown keyword 'soften'", command("pair_coeff * * micro 1 1 0.1 soften 100"));
 
   TEST_FAILURE("cannot find group ID 'nogroup'", command("create_bonds/gap all nogroup 1 0.01"));
   TEST_FAILURE("bond type 2 is out of range", command("create_bonds/gap all all 2 0.01"));

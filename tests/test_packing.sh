@@ -2,7 +2,13 @@
 # decks/prep/pack.in: (1) the Fuller sampler on ~1.4e5 spheres gives the mass
 # fraction below the median diameter within 2% of the target; (2) a small
 # compacted cube (1 and 2 ranks) has the requested porosity, the same sphere
-# count on both rank counts, a data file and a size histogram.
+# count on both rank counts, a data file and a size histogram; (3) a graded
+# box (core 0.05 m, coarse x 2 below z = 0.07 m): both zones at the target
+# porosity, every sphere well inside the core or above zgrade fine, every
+# sphere well inside the coarse zone coarse (above the base band, where the
+# z seam of the periodic compaction leaves a few fine spheres), the largest
+# coarse x dmax;
+# (4) the refusals of bad grading variables.
 #   test_packing.sh <lmp> <deck>
 set -euo pipefail
 lmp=$1 deck=$2
@@ -29,4 +35,39 @@ for np in 1 2; do
 done
 [ "$(field log_1 natoms)" = "$(field log_2 natoms)" ] || { echo "FAIL: sphere counts differ between 1 and 2 ranks"; status=1; }
 echo "cube: $(field log_1 natoms) spheres on 1 and 2 ranks"
+
+# (3) graded packing
+"$lmp" -in "$deck" -var lx 0.2 -var ly 0.2 -var lz 0.15 -var dmin 0.006 -var dmax 0.012 -var core 0.05 \
+  -var coarse 2 -var zgrade 0.07 -var ncompact 4000 -var nrelax 1500 -var out graded.data -var hist hist_g.txt \
+  -screen none -log log_g
+zones=$(grep '^pack: graded zones' log_g | tail -n 1)
+echo "$zones"
+echo "$zones" | awk '{ pf = $9 + 0; pc = $13 + 0; df = pf - 0.37; dc = pc - 0.37; if (df < 0) df = -df; if (dc < 0) dc = -dc;
+    exit (NF < 13 || df > 0.015 || dc > 0.015) }' || { echo "FAIL: graded zone porosities off 0.37 by more than 0.015"; status=1; }
+# data file columns: id mol type diameter density x y z
+awk -v core=0.05 -v zg=0.07 -v dmin=0.006 -v dmax=0.012 -v k=2 '
+  /^Atoms/ { on = 1; next } /^(Velocities|Bonds)/ { on = 0 } on && NF >= 8 {
+    d = $4; r = sqrt(($6 - 0.1)^2 + ($7 - 0.1)^2); z = $8; n++; if (d > big) big = d
+    if ((r < core - dmax || z > zg + k * dmax) && d > 1.02 * dmax) badf++
+    if (r > core + k * dmax && z < zg - k * dmax && z > k * dmax && d < 0.98 * k * dmin) badc++
+    if (r > core + k * dmax && z < zg - k * dmax && z > k * dmax) nc++ }
+  END { printf "graded: %d spheres, %d deep in the coarse zone, %d coarse-sized in the fine zone, %d fine-sized in the coarse zone, largest %.5f m (k dmax %.5f)\n", n, nc, badf, badc, big, k * dmax
+        rel = big / (k * dmax) - 1; if (rel < 0) rel = -rel
+        exit (n < 5000 || nc < 50 || badf > 0 || badc > 0 || rel > 0.05) }' graded.data ||
+  { echo "FAIL: graded packing: zones mixed or sizes wrong"; status=1; }
+
+# (4) refusals
+refuse() {    # regex, then -var overrides
+  local regex=$1 rc=0; shift
+  "$lmp" -in "$deck" -var lx 0.1 -var ly 0.1 -var lz 0.1 "$@" -var out refused.data -screen none -log log_r > out_r 2>&1 < /dev/null || rc=$?
+  if [ $rc -ne 0 ] && cat log_r out_r | grep -Eq "^ERROR: .*$regex" && [ ! -e refused.data ]; then
+    echo "ok: $* -> $(cat log_r | grep -E "^ERROR: .*$regex" | head -n 1)"
+  else echo "FAIL: $* gave rc $rc without '$regex'"; status=1; fi
+}
+refuse "a graded packing needs core > 0 and coarse > 1 \(core = 0.03, coarse = 1\)" -var core 0.03
+refuse "a graded packing needs core > 0 and coarse > 1 \(core = -1, coarse = 2\)" -var coarse 2
+refuse "core = 0.05 m must be below half the box" -var core 0.05 -var coarse 2
+refuse "core = 0.04 m must be below the cylinder radius 0.03 m" -var shape cylinder -var radius 0.03 -var core 0.04 -var coarse 2
+refuse "faces flat cannot be graded" -var faces flat -var core 0.03 -var coarse 2
+refuse "zgrade = 0.2 m must lie in \(0, lz = 0.1\)" -var core 0.03 -var coarse 2 -var zgrade 0.2
 exit $status

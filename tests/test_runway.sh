@@ -67,4 +67,15 @@ expect_error "pair_coeff mohr/contact: sliding friction mu_c = -0.2 must be >= 0
 # and its c_tau / c_gmax reach bond_coeff bpm/mohr's rate keyword
 { cat "$decks/calibration/concrete_calibrated.params"; echo "variable c_tau index 1e-5"; echo "variable c_gmax index 0.5"; } > tau.params
 expect_error "bond_coeff bpm/mohr: rate gmax = 0.5 must be > 1" -var concrete "$work/tau.params"
+# and its c_gf reaches the soften keyword (with c_tau too: refused as a pair)
+{ cat "$decks/calibration/concrete_calibrated.params"; echo "variable c_gf index -5"; } > gf.params
+expect_error "bond_coeff bpm/mohr: soften Gf = -5 J/m\^2 must be > 0" -var concrete "$work/gf.params"
+{ cat "$work/tau.params"; echo "variable c_gf index 100"; } > taugf.params
+expect_error "rate and soften cannot be combined" -var c_gmax 2 -var concrete "$work/taugf.params"
+# graded targets: the grading variables
+expect_error "core = 0.15 m needs coarse > 1 \(coarse = 1" -var core 0.15
+expect_error "coarse = 2 needs a fine core" -var coarse 2
+expect_error "core = 0.1 m is narrower than a calibre plus two elements \(0.136 m\)" -var core 0.1 -var coarse 2
+expect_error "core = 0.2 m leaves less than two coarse elements to the side \(width 0.5 m\)" -var width 0.5 -var core 0.2 -var coarse 2
+expect_error "zgrade = 0.9 m must lie in \(0, hs = 0.4 m\]" -var width 0.6 -var core 0.15 -var coarse 1.5 -var zgrade 0.9
 exit $status

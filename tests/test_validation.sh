@@ -68,4 +68,11 @@ expect_error sand "wall = 0.01 m must lie in \(0, caliber/2\)" -var wall 0.01
 expect_error sand "angle = 90 degrees must lie in \(0, 90\)" -var angle 90
 expect_error sand "width = 0.05 m is below four calibres \(0.0145 m\)" -var width 0.05
 expect_error sand "dmax = 0.02 m exceeds the calibre 0.0145 m" -var dmax 0.02 -var width 0.1
+# graded targets: the grading variables, and a uniform packing given to a graded deck
+expect_error concrete "core = 0.2 m needs coarse > 1 \(coarse = 1" -var core 0.2
+expect_error concrete "coarse = 3 needs a fine core" -var coarse 3
+expect_error concrete "core = 0.1 m is narrower than a calibre plus two elements \(0.1362 m\)" -var core 0.1 -var coarse 2
+expect_error concrete "core = 0.25 m leaves less than two coarse elements to the radius 0.30 m" -var core 0.25 -var coarse 3
+expect_error concrete "has largest spheres of 0.0[23][0-9]* m, not coarse x dmax = 0.06 m" -var radius 0.5 -var core 0.2 -var coarse 2 \
+  -var pack "$work/packs/concrete_r0.16_h0.8_d0.02-0.03.data" "${concrete[@]}"
 exit $status
