@@ -70,4 +70,6 @@ refuse "core = 0.05 m must be below half the box" -var core 0.05 -var coarse 2
 refuse "core = 0.04 m must be below the cylinder radius 0.03 m" -var shape cylinder -var radius 0.03 -var core 0.04 -var coarse 2
 refuse "faces flat cannot be graded" -var faces flat -var core 0.03 -var coarse 2
 refuse "zgrade = 0.2 m must lie in \(0, lz = 0.1\)" -var core 0.03 -var coarse 2 -var zgrade 0.2
+refuse "contact = linear: use auto, hooke or hertz" -var contact linear
+refuse "a graded packing needs contact hertz" -var core 0.03 -var coarse 2 -var contact hooke
 exit $status
