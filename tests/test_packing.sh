@@ -3,7 +3,8 @@
 # fraction below the median diameter within 2% of the target; (2) a small
 # compacted cube (1 and 2 ranks) has the requested porosity, the same sphere
 # count on both rank counts, a data file and a size histogram; (3) a graded
-# box (core 0.05 m, coarse x 2 below z = 0.07 m): both zones at the target
+# box (core 0.05 m, coarse x 2 below z = 0.07 m; the same counts on 1 and 2
+# ranks): both zones at the target
 # porosity, every sphere well inside the core or above zgrade fine, every
 # sphere well inside the coarse zone coarse (above the base band, where the
 # z seam of the periodic compaction leaves a few fine spheres), the largest
@@ -36,10 +37,17 @@ done
 [ "$(field log_1 natoms)" = "$(field log_2 natoms)" ] || { echo "FAIL: sphere counts differ between 1 and 2 ranks"; status=1; }
 echo "cube: $(field log_1 natoms) spheres on 1 and 2 ranks"
 
-# (3) graded packing
-"$lmp" -in "$deck" -var lx 0.2 -var ly 0.2 -var lz 0.15 -var dmin 0.006 -var dmax 0.012 -var core 0.05 \
-  -var coarse 2 -var zgrade 0.07 -var ncompact 4000 -var nrelax 1500 -var out graded.data -var hist hist_g.txt \
-  -screen none -log log_g
+# (3) graded packing (and on 2 ranks: the same spheres)
+for np in 1 2; do
+  out=graded.data; [ $np = 1 ] || out=graded_2.data
+  mpirun -np $np "$lmp" -in "$deck" -var lx 0.2 -var ly 0.2 -var lz 0.15 -var dmin 0.006 -var dmax 0.012 -var core 0.05 \
+    -var coarse 2 -var zgrade 0.07 -var ncompact 4000 -var nrelax 1500 -var out $out -var hist hist_g$np.txt \
+    -screen none -log log_g$np
+done
+cp log_g1 log_g
+[ "$(field log_g1 natoms) $(field log_g1 ncoarse)" = "$(field log_g2 natoms) $(field log_g2 ncoarse)" ] ||
+  { echo "FAIL: graded packing: $(field log_g1 natoms)/$(field log_g1 ncoarse) spheres/coarse on 1 rank, $(field log_g2 natoms)/$(field log_g2 ncoarse) on 2"; status=1; }
+echo "graded: $(field log_g1 natoms) spheres, $(field log_g1 ncoarse) coarse, on 1 and 2 ranks"
 zones=$(grep '^pack: graded zones' log_g | tail -n 1)
 echo "$zones"
 echo "$zones" | awk '{ pf = $9 + 0; pc = $13 + 0; df = pf - 0.37; dc = pc - 0.37; if (df < 0) df = -df; if (dc < 0) dc = -dc;
