@@ -38,6 +38,16 @@ dop_e=$(grep '^RESULT validation' elastic/log.lammps | tr ' ' '\n' | awk -F= '$1
 dop_h=$(grep '^RESULT validation' concrete/log.lammps | tr ' ' '\n' | awk -F= '$1 == "dop_m" {print $2}')
 echo "rim elastic: DOP $dop_e m (held rim: $dop_h m)"
 awk -v d="$dop_e" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: elastic rim DOP $dop_e"; status=1; }
+# a tiny graded concrete target (core 0.14 m, coarse 3: the bonds-per-atom
+# room, neighbor multi and the coarse rim band)
+mkdir -p graded
+(cd graded && "$lmp" -in "$decks/validation/concrete.in" -var radius 0.32 -var core 0.14 -var coarse 3 "${concrete[@]}" \
+   -screen none -log log.lammps) || { echo "FAIL: graded concrete.in failed"; tail -n 5 graded/log.lammps; status=1; }
+grep -q "^pack: graded zones" graded/log.lammps || { echo "FAIL: no graded zones line"; status=1; }
+res_g=$(grep '^RESULT validation' graded/log.lammps | tail -n 1)
+echo "graded: $res_g"
+dop_g=$(echo "$res_g" | tr ' ' '\n' | awk -F= '$1 == "dop_m" {print $2}')
+awk -v d="$dop_g" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: graded DOP $dop_g"; status=1; }
 expect_error() {    # deck regex -var overrides...
   local deck=$1 regex=$2 rc=0; shift 2
   "$lmp" -in "$decks/validation/$deck.in" "$@" -var decks "$decks" -screen none -log err.log > err.out 2>&1 < /dev/null || rc=$?
