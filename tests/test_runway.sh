@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # decks/runway/runway.in on a tiny runway (0.25 m square, 6 cm slab on 0.4 m
 # of sand, 20-30 mm spheres: ~2,500 spheres; a 3 kg ogive at 100 m/s whose
-# nose comes to rest just through the slab) on 1 and 2 ranks: every output
-# file written, DOP and residual velocity (nose tip at the interface) within 5% of the
-# stored reference (tests/reference/runway.txt, produced by this deck: rerun
+# nose comes to rest just through the slab; settled under gravity first) on
+# 1 and 2 ranks: every output file written, the weight carried by the rim,
+# every broken bond in the dumps, DOP and residual velocity (nose tip at the
+# interface) within 5% of the stored reference (tests/reference/runway.txt, produced by this deck: rerun
 # the 1-rank command and copy the RESULT fields); then contradictory or bad
 # variables are refused with a message naming them.
 #   test_runway.sh <lmp> <decks-dir> <reference>
@@ -23,9 +24,20 @@ for np in 1 2; do
     { echo "FAIL: the deck failed on $np rank(s)"; tail -n 5 "np$np/log.lammps"; status=1; continue; }
   result=$(grep '^RESULT runway' "np$np/log.lammps" | tail -n 1)
   echo "np $np: $result"
-  for f in log.lammps deceleration.txt broken_bonds.dump section.png final.dump; do
+  for f in log.lammps deceleration.txt broken_bonds.dump settle_broken_bonds.dump section.png final.dump; do
     [ -s "np$np/$f" ] || { echo "FAIL: np $np: $f missing or empty"; status=1; }
   done
+  # settled under gravity: the held rim carries the weight (within 10%)
+  support=$(echo "$result" | tr ' ' '\n' | awk -F= '$1 == "settle_support" {print $2}')
+  awk -v s="$support" -v np=$np 'BEGIN { printf "np %s: settle_support = %s (limit 0.9-1.1)\n", np, s; exit !(s >= 0.9 && s <= 1.1) }' ||
+    { echo "FAIL: np $np: the rim does not carry the weight after settling"; status=1; }
+  # every broken bond is dumped: the rows of the two dumps equal the broken
+  # bonds (tension + shear) of the last thermo line on a dump step (nbrk = 500)
+  rows=$(cat "np$np/settle_broken_bonds.dump" "np$np/broken_bonds.dump" | awk '/ITEM: NUMBER/ {getline; n += $1} END {print n + 0}')
+  counted=$(awk '/Step +v_tms/ {on = 1; next} /^Loop time/ {on = 0}
+                on && $1 ~ /^[0-9]+$/ && $1 % 500 == 0 {n = $7 + $8} END {print n + 0}' "np$np/log.lammps")
+  if [ "$rows" -gt 0 ] && [ "$rows" = "$counted" ]; then echo "np $np: $rows broken bonds dumped = $counted counted"
+  else echo "FAIL: np $np: $rows broken bonds dumped, $counted counted"; status=1; fi
   while read -r key val; do
     case $key in \#*|"") continue ;; esac
     got=$(echo "$result" | tr ' ' '\n' | awk -F= -v k="$key" '$1 == k {print $2}')
@@ -58,6 +70,8 @@ expect_error "sand hs = 0.05 m is thinner than three elements" -var hs 0.05
 expect_error "bulge = -1 m must not be negative" -var bulge -1
 expect_error "vcut = 150 m/s must lie in \(0, v0\)" -var vcut 150
 expect_error "dtfac = 0.7 must lie in \(0, 0.5\]" -var dtfac 0.7
+expect_error "gravity = -9.8 m/s\^2 must not be negative" -var gravity -9.8
+expect_error "nsettle = 0 with gravity = 9.80665 m/s\^2" -var nsettle 0
 expect_error "sand parameters /nonexistent.params: no such file" -var sand /nonexistent.params
 # a slab thicker than the target the packing holds
 expect_error "is 0.4599 m deep, not hc \+ hs = 0.7 m" -var hc 0.3 -var pack "$work/packs/runway_w0.25_hc0.06_hs0.4_d0.02-0.03.data"

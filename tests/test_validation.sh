@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # decks/validation/concrete.in and sand.in: a tiny end-to-end shot of each
 # (every output file written, a RESULT with a positive DOP, the nose at rest
-# inside the target), and every refusal of a bad or contradictory variable
+# inside the target; the sand settled under gravity), and every refusal of a bad or contradictory variable
 # (before any packing is made).
 #   test_validation.sh <lmp> <decks-dir>
 set -euo pipefail
@@ -29,6 +29,12 @@ for deck in concrete sand; do
   awk -v d="$dop" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: $deck: DOP $dop"; status=1; }
   [ "$bottomed" = 0 ] || { echo "FAIL: $deck: the shot reached the bottom"; status=1; }
 done
+# the sand deck settles under gravity by default: the held rim carries the
+# weight and the bonds broken by settling have their own dump
+support=$(grep '^RESULT validation' sand/log.lammps | tr ' ' '\n' | awk -F= '$1 == "settle_support" {print $2}')
+echo "sand: settle_support = $support (limit 0.9-1.1)"
+awk -v s="$support" 'BEGIN { exit !(s >= 0.9 && s <= 1.1) }' || { echo "FAIL: sand: the rim does not carry the weight"; status=1; }
+[ -s sand/settle_broken_bonds.dump ] || { echo "FAIL: sand: settle_broken_bonds.dump missing or empty"; status=1; }
 # rim elastic (tethered, absorbing rim) on the same tiny concrete target
 mkdir -p elastic
 (cd elastic && "$lmp" -in "$decks/validation/concrete.in" -var rim elastic "${concrete[@]}" -screen none -log log.lammps) ||
@@ -74,6 +80,8 @@ expect_error sand "rim = elastic needs an all-concrete cylinder \(shape box, san
 expect_error concrete "radius = 0.1 m is below two calibres \(0.0762 m\)" -var radius 0.1
 expect_error concrete "dmax = 0.1 m exceeds the calibre 0.0762 m" -var dmin 0.01 -var dmax 0.1 -var depth 2
 expect_error sand "pdensity = -1 kg/m\^3 must be positive" -var pdensity -1
+expect_error sand "gravity = -1 m/s\^2 must not be negative" -var gravity -1
+expect_error concrete "gravity needs rim = hold \(rim = elastic\)" -var gravity 9.8 -var rim elastic "${concrete[@]}"
 expect_error sand "wall = 0.01 m must lie in \(0, caliber/2\)" -var wall 0.01
 expect_error sand "angle = 90 degrees must lie in \(0, 90\)" -var angle 90
 expect_error sand "width = 0.05 m is below four calibres \(0.0145 m\)" -var width 0.05
