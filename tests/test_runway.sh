@@ -90,6 +90,6 @@ expect_error "rate and soften cannot be combined" -var c_gmax 2 -var concrete "$
 expect_error "core = 0.15 m needs coarse > 1 \(coarse = 1" -var core 0.15
 expect_error "coarse = 2 needs a fine core" -var coarse 2
 expect_error "core = 0.1 m is narrower than a calibre plus two elements \(0.136 m\)" -var core 0.1 -var coarse 2
-expect_error "core = 0.2 m leaves less than two coarse elements to the side \(width 0.5 m\)" -var width 0.5 -var core 0.2 -var coarse 2
+expect_error "core = 0.2 m leaves less than two coarse elements to the half-width 0.25 m" -var width 0.5 -var core 0.2 -var coarse 2
 expect_error "zgrade = 0.9 m must lie in \(0, hs = 0.4 m\]" -var width 0.6 -var core 0.15 -var coarse 1.5 -var zgrade 0.9
 exit $status

@@ -93,7 +93,7 @@ expect_error concrete "core = 0.1 m is narrower than a calibre plus two elements
 expect_error concrete "core = 0.25 m leaves less than two coarse elements to the radius 0.30 m" -var core 0.25 -var coarse 3
 expect_error sand "core = 0.03 m needs coarse > 1 \(coarse = 1" -var core 0.03
 expect_error sand "core = 0.02 m is narrower than a calibre plus two elements \(0.0345 m\)" -var core 0.02 -var coarse 2
-expect_error sand "core = 0.04 m leaves less than two coarse elements to the side \(width 0.10 m\)" -var core 0.04 -var coarse 2
+expect_error sand "core = 0.04 m leaves less than two coarse elements to the half-width 0.05 m" -var core 0.04 -var coarse 2
 expect_error concrete "has largest spheres of 0.0[23][0-9]* m, not coarse x dmax = 0.06 m" -var radius 0.5 -var core 0.2 -var coarse 2 \
   -var pack "$work/packs/concrete_r0.16_h0.8_d0.02-0.03.data" "${concrete[@]}"
 exit $status
