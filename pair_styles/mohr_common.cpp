@@ -46,6 +46,12 @@ MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int 
       if (c.friction < 0.0)
         error->all(FLERR, "Illegal {}: sliding friction mu_c = {} must be >= 0", cmd, c.friction);
       iarg += 2;
+    } else if (allow_friction && strcmp(arg[iarg], "rolling") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Illegal {}: rolling needs one value (mu_r)", cmd);
+      c.rolling = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(c.rolling >= 0.0) || !std::isfinite(c.rolling))
+        error->all(FLERR, "Illegal {}: rolling friction mu_r = {} must be >= 0", cmd, c.rolling);
+      iarg += 2;
     } else if (allow_rate && strcmp(arg[iarg], "rate") == 0) {
       if (iarg + 3 > narg) error->all(FLERR, "Illegal {}: rate needs two values (tau gmax)", cmd);
       c.tau = utils::numeric(FLERR, arg[iarg + 1], false, lmp);

@@ -7,6 +7,14 @@
      shear      Fs = Ks Xs, Xs accumulated in the contact plane
      Coulomb    |Fs| <= -mu_p Fn                                      (6)
      macro      Kn, Ks, mu_p from Eqs. (7), (8), (11) with d = R_i + R_j
+     rolling    optional rolling friction (constant directional torque, Ai et
+                al. 2011, Powder Technol. 206, model A): on the relative
+                rolling rate w_r = (w_i - w_j) - ((w_i - w_j).n) n,
+                M_i = -M w_r/|w_r|, M_j = -M_i with
+                M = min(mu_r R* |Fn|, I* |w_r| / dt),
+                R* = R_i R_j / (R_i + R_j), I* = I_i I_j / (I_i + I_j):
+                the cap stops the relative rolling in one step rather than
+                reverse it (no chatter at rest)
 ------------------------------------------------------------------------- */
 
 #include "pair_mohr_contact.h"
@@ -33,11 +41,13 @@ using namespace LAMMPS_NS;
 using MohrCommon::MACRO;
 using MohrCommon::MICRO;
 
+static constexpr double INERTIA = 0.4;    // solid sphere: I = 0.4 m R^2
+
 /* ---------------------------------------------------------------------- */
 
 PairMohrContact::PairMohrContact(LAMMPS *lmp) :
     PairGranHookeHistory(lmp), pmode(nullptr), pkn(nullptr), pks(nullptr), pmup(nullptr),
-    pE(nullptr), pnu(nullptr), pmu(nullptr), pbn(nullptr), pbt(nullptr)
+    pE(nullptr), pnu(nullptr), pmu(nullptr), pbn(nullptr), pbt(nullptr), pmur(nullptr)
 {
   // the base class' global law is unused; keep its members defined
   kn = kt = gamman = gammat = xmu = 0.0;
@@ -90,12 +100,13 @@ void PairMohrContact::allocate_coeffs()
   memory->create(pmu, np1, np1, "pair:pmu");
   memory->create(pbn, np1, np1, "pair:pbn");
   memory->create(pbt, np1, np1, "pair:pbt");
+  memory->create(pmur, np1, np1, "pair:pmur");
   for (int i = 0; i < np1; i++)
     for (int j = 0; j < np1; j++) {
       pmode[i][j] = MICRO;
       pkn[i][j] = pks[i][j] = pmup[i][j] = 0.0;
       pE[i][j] = pnu[i][j] = pmu[i][j] = 0.0;
-      pbn[i][j] = pbt[i][j] = 0.0;
+      pbn[i][j] = pbt[i][j] = pmur[i][j] = 0.0;
     }
 }
 
@@ -110,6 +121,7 @@ void PairMohrContact::destroy_coeffs()
   memory->destroy(pmu);
   memory->destroy(pbn);
   memory->destroy(pbt);
+  memory->destroy(pmur);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -250,6 +262,32 @@ void PairMohrContact::compute(int eflag, int vflag)
         torque[j][2] -= a2 * tz;
       }
 
+      // rolling friction (header comment): a torque pair, no force
+      const double mur = pmur[itype][jtype];
+      if (mur > 0.0) {
+        double wr[3];
+        for (int k = 0; k < 3; k++) wr[k] = omega[i][k] - omega[j][k];
+        const double wn = wr[0] * nx + wr[1] * ny + wr[2] * nz;
+        wr[0] -= wn * nx;
+        wr[1] -= wn * ny;
+        wr[2] -= wn * nz;
+        const double wmag = sqrt(wr[0] * wr[0] + wr[1] * wr[1] + wr[2] * wr[2]);
+        if (wmag > 0.0) {
+          const double ii = INERTIA * rmass[i] * radi * radi, ij = INERTIA * rmass[j] * radj * radj;
+          const double istar = ii * ij / (ii + ij);
+          const double mroll = MIN(mur * radi * radj / radsum * fn_mag, istar * wmag / update->dt);
+          const double s = mroll / wmag;
+          torque[i][0] -= s * wr[0];
+          torque[i][1] -= s * wr[1];
+          torque[i][2] -= s * wr[2];
+          if (newton_pair || j < nlocal) {
+            torque[j][0] += s * wr[0];
+            torque[j][1] += s * wr[1];
+            torque[j][2] += s * wr[2];
+          }
+        }
+      }
+
       if (evflag) {
         const double evdwl = 0.5 * kn_c * overlap * overlap + 0.5 * ks_c * smag * smag;
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
@@ -269,10 +307,10 @@ void PairMohrContact::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I J micro Kn Ks mu_p [damp beta_n beta_t] [friction mu_c]
-   pair_coeff I J macro E nu mu    [damp beta_n beta_t] [friction mu_c]
+   pair_coeff I J micro Kn Ks mu_p [damp beta_n beta_t] [friction mu_c] [rolling mu_r]
+   pair_coeff I J macro E nu mu    [damp beta_n beta_t] [friction mu_c] [rolling mu_r]
    friction: the sliding friction of Eq. (6) set directly instead of mu_p
-   (micro value or Eq. (11) of mu)
+   (micro value or Eq. (11) of mu); rolling: the rolling friction coefficient
 ------------------------------------------------------------------------- */
 
 void PairMohrContact::coeff(int narg, char **arg)
@@ -327,6 +365,7 @@ void PairMohrContact::coeff(int narg, char **arg)
         pmu[a][b] = (m == MACRO) ? val[2] : 0.0;
         pbn[a][b] = bn;
         pbt[a][b] = bt;
+        pmur[a][b] = c.rolling;
       }
       setflag[i][j] = 1;
       count++;
@@ -370,7 +409,7 @@ void PairMohrContact::write_restart(FILE *fp)
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (!setflag[i][j]) continue;
       fwrite(&pmode[i][j], sizeof(int), 1, fp);
-      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt}) fwrite(&a[i][j], sizeof(double), 1, fp);
+      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur}) fwrite(&a[i][j], sizeof(double), 1, fp);
     }
 }
 
@@ -387,7 +426,7 @@ void PairMohrContact::read_restart(FILE *fp)
       if (me == 0) utils::sfread(FLERR, &pmode[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&pmode[i][j], 1, MPI_INT, 0, world);
       pmode[j][i] = pmode[i][j];
-      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt}) {
+      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur}) {
         if (me == 0) utils::sfread(FLERR, &a[i][j], sizeof(double), 1, fp, nullptr, error);
         MPI_Bcast(&a[i][j], 1, MPI_DOUBLE, 0, world);
         a[j][i] = a[i][j];
@@ -422,6 +461,7 @@ void *PairMohrContact::extract(const char *str, int &dim)
   if (strcmp(str, "kn") == 0) return (void *) pkn;
   if (strcmp(str, "ks") == 0) return (void *) pks;
   if (strcmp(str, "mu_p") == 0) return (void *) pmup;
+  if (strcmp(str, "mu_r") == 0) return (void *) pmur;
   if (strcmp(str, "mode") == 0) return (void *) pmode;    // MohrCommon::MICRO or MACRO
   dim = 0;
   return nullptr;

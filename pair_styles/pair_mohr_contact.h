@@ -42,6 +42,7 @@ class PairMohrContact : public PairGranHookeHistory {
   double **pkn, **pks, **pmup;    // micro values or per-unit-d scaling (MACRO)
   double **pE, **pnu, **pmu;      // macro inputs (for restart)
   double **pbn, **pbt;            // damping ratios
+  double **pmur;                  // rolling friction coefficient mu_r (0: none)
 
   void allocate_coeffs();
   void destroy_coeffs();

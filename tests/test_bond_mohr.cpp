@@ -5,6 +5,8 @@
 #include "domain.h"
 
 #include <cmath>
+#include <cstdio>
+#include <unistd.h>
 #include <string>
 
 namespace {
@@ -304,6 +306,93 @@ TEST_F(BondMohrTest, SlidingFrictionKeywordOverridesMuP)
   slide_after_break(0.45);
 }
 
+// pair_coeff ... rolling mu_r: two unbonded spheres of diameter D overlapping
+// by c along x, atom 1 spinning with w about an axis (no bond, zero shear
+// history): the torque pair M = min(mu_r R* Kn c, I* |w_r| / dt) against
+// the relative rolling rate w_r = (w_1 - w_2) minus its part along n
+// (pair_mohr_contact.cpp header); no force beyond the normal spring
+TEST_F(BondMohrTest, RollingFrictionTorqueByHand)
+{
+  const double c = 1e-6, dt = 1e-6, mur = 0.3, rho = 2380;
+  commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off",
+            "comm_modify vel yes", "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1", "create_box 1 box",
+            "create_atoms 1 single 0 0 0", "create_atoms 1 single " + fmtd(D - c) + " 0 0",
+            "set type 1 diameter " + fmtd(D), "set type 1 density " + fmtd(rho), "pair_style mohr/contact",
+            "pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP) + " rolling " + fmtd(mur),
+            "timestep " + fmtd(dt)});
+  auto *mr = static_cast<double **>(lmp->force->pair->extract("mu_r", dim));
+  ASSERT_NE(mr, nullptr);
+  EXPECT_DOUBLE_EQ(mr[1][1], mur);
+  const double r = D / 2, m = rho * M_PI / 6 * D * D * D;
+  const double istar = 0.5 * 0.4 * m * r * r;    // I* = I / 2 for equal spheres
+  const double mcap = mur * (r / 2) * KN * c;     // mu_r R* Kn c, R* = R / 2
+  const double wlim = mcap * dt / istar;          // below this rate the cap acts
+  auto torque_z = [&](int tag) { return lmp->atom->torque[local(tag)][2]; };
+  // rolling faster than wlim: the full rolling friction
+  command("set atom 1 omega 0 0 " + fmtd(10 * wlim));
+  command("run 0 post no");
+  EXPECT_NEAR(torque_z(1), -mcap, 1e-9 * mcap);
+  EXPECT_NEAR(torque_z(2), mcap, 1e-9 * mcap);
+  EXPECT_NEAR(lmp->atom->f[local(1)][0], -KN * c, 1e-9 * KN * c);    // pushed away from atom 2
+  EXPECT_NEAR(lmp->atom->f[local(1)][1], 0.0, 1e-12 * KN * c);
+  // slower: the torque that stops the relative rolling in one step
+  command("set atom 1 omega 0 0 " + fmtd(0.25 * wlim));
+  command("run 0 post no");
+  EXPECT_NEAR(torque_z(1), -istar * 0.25 * wlim / dt, 1e-9 * mcap);
+  EXPECT_NEAR(torque_z(2), istar * 0.25 * wlim / dt, 1e-9 * mcap);
+  // both spinning alike: no relative rolling, no torque
+  command("set atom 2 omega 0 0 " + fmtd(0.25 * wlim));
+  command("run 0 post no");
+  EXPECT_NEAR(torque_z(1), 0.0, 1e-12 * mcap);
+  // twisting about the normal is not rolling
+  command("set atom 2 omega 0 0 0");
+  command("set atom 1 omega " + fmtd(10 * wlim) + " 0 0");
+  command("run 0 post no");
+  EXPECT_NEAR(torque_z(1), 0.0, 1e-12 * mcap);
+  EXPECT_NEAR(lmp->atom->torque[local(1)][0], 0.0, 1e-12 * mcap);
+  // mu_r survives a restart file
+  const std::string rfile = "rolling_" + std::to_string(::getpid()) + ".restart";
+  commands({"write_restart " + rfile, "clear", "read_restart " + rfile});
+  std::remove(rfile.c_str());
+  mr = static_cast<double **>(lmp->force->pair->extract("mu_r", dim));
+  ASSERT_NE(mr, nullptr);
+  EXPECT_DOUBLE_EQ(mr[1][1], mur);
+  command("set atom 1 omega 0 0 " + fmtd(10 * wlim));
+  command("set atom 2 omega 0 0 0");
+  command("run 0 post no");
+  EXPECT_NEAR(torque_z(1), -mcap, 1e-9 * mcap) << "after read_restart";
+  // mu_r = 0 (the default): no rolling torque
+  command("pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP));
+  command("set atom 1 omega 0 0 " + fmtd(10 * wlim));
+  command("run 0 post no");
+  EXPECT_NEAR(torque_z(1), 0.0, 1e-12 * mcap);
+}
+
+// rolling friction stops a sphere rolling on a held one: it comes to rest
+// (its relative rolling rate decays to zero, no chatter), where without it
+// the spin is kept
+TEST_F(BondMohrTest, RollingFrictionBringsSpinToRest)
+{
+  const double c = 1e-6, dt = 1e-7;
+  for (double mur : {0.0, 0.3}) {
+    commands({"clear", "units si", "atom_style bpm/sphere", "boundary f f f", "newton on off",
+              "comm_modify vel yes", "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1", "create_box 1 box",
+              "create_atoms 1 single 0 0 0", "create_atoms 1 single " + fmtd(D - c) + " 0 0",
+              "set type 1 diameter " + fmtd(D), "set type 1 density 2380", "pair_style mohr/contact",
+              "pair_coeff * * micro " + fmtd(KN) + " 0 " + fmtd(MUP) + " rolling " + fmtd(mur),
+              "group one id 1", "group two id 2", "fix hold one setforce 0 0 0", "fix keep two setforce 0 0 0",
+              "fix integ all nve/sphere", "velocity all set 0 0 0", "set atom 2 omega 0 0 50",
+              "timestep " + fmtd(dt), "run 2000 post no"});
+    const double w2 = lmp->atom->omega[local(2)][2], w1 = lmp->atom->omega[local(1)][2];
+    if (mur == 0.0) {
+      EXPECT_NEAR(w2, 50.0, 1e-9) << "no rolling friction: the spin is kept (Ks = 0, no shear force)";
+    } else {
+      EXPECT_NEAR(w2 - w1, 0.0, 1e-9) << "rolling friction: the relative rolling stops";
+      EXPECT_NEAR(w1 + w2, 50.0, 1e-6) << "the torque pair keeps the total spin (equal spheres)";
+    }
+  }
+}
+
 TEST_F(BondMohrTest, MacroScalesWithBondDiameter)
 {
   // macro mode: Kn = sqrt2 E d / (4 (1 - 2 nu)) with d = R1 + R2 of the bond
@@ -347,6 +436,9 @@ TEST_F(BondMohrTest, BadInput)
   TEST_FAILURE("nu = 0.3", command("pair_coeff * * macro 30e9 0.3 0.5"));
   TEST_FAILURE("sliding friction mu_c = -0.2 must be >= 0", command("pair_coeff * * macro 30e9 0.15 0.5 friction -0.2"));
   TEST_FAILURE("friction needs one value \\(mu_c\\)", command("pair_coeff * * micro 1 1 0.1 friction"));
+  TEST_FAILURE("rolling friction mu_r = -0.1 must be >= 0", command("pair_coeff * * micro 1 1 0.1 rolling -0.1"));
+  TEST_FAILURE("rolling needs one value \\(mu_r\\)", command("pair_coeff * * micro 1 1 0.1 rolling"));
+  TEST_FAILURE("unknown keyword 'rolling'", command("bond_coeff 1 micro 1 1 1 1 0.1 rolling 0.1"));
   TEST_FAILURE("unknown keyword 'friction'", command("bond_coeff 1 micro 1 1 1 1 0.1 friction 0.5"));
   TEST_FAILURE("rate tau = -1 s must be >= 0", command("bond_coeff 1 micro 1 1 1 1 0.1 rate -1 0"));
   TEST_FAILURE("rate gmax = 0.5 must be > 1 \\(or 0: no cap\\)", command("bond_coeff 1 micro 1 1 1 1 0.1 rate 1e-6 0.5"));

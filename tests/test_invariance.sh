@@ -2,15 +2,17 @@
 # Rank and newton invariance of bpm/mohr + mohr/contact on a bonded packing of
 # about 3,100 spheres: initial forces equal to 1e-12 relative for 1, 2, 4 ranks
 # and newton pair on/off; after 200 steps with breakage, positions agree to
-# 1e-6 of the mean diameter and broken-bond counts within 1%.
+# 1e-6 of the mean diameter and broken-bond counts within 1%; with spins and
+# rolling friction, 2 ranks newton off against 1 rank, and a visible effect.
 #   test_invariance.sh <lmp> <deck>
 set -euo pipefail
 lmp=$1 deck=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-run() {  # run <np> <newton_pair> <tag>
-  mpirun -np "$1" "$lmp" -in "$deck" -log "log_$3" -screen none -var newton_pair "$2" -var tag "$3" ||
+run() {  # run <np> <newton_pair> <tag> [-var ...]
+  local np=$1 nt=$2 tag=$3; shift 3
+  mpirun -np "$np" "$lmp" -in "$deck" -log "log_$tag" -screen none -var newton_pair "$nt" -var tag "$tag" "$@" ||
     { tail -20 "log_$3"; exit 1; }
 }
 run 1 on ref
@@ -18,6 +20,11 @@ run 1 off np1off
 run 2 on np2
 run 4 on np4
 run 2 off np2off
+# spinning spheres with rolling friction (pair_coeff ... rolling 0.3): the
+# same on 2 ranks with newton pair off, and different from no rolling friction
+run 1 on spin -var spin 2000
+run 1 on roll -var spin 2000 -var rolling 0.3
+run 2 off roll2off -var spin 2000 -var rolling 0.3
 status=0
 broken_ref=$(grep '^RESULT' log_ref | tail -n 1 | sed 's/.*broken_total=\([0-9.]*\).*/\1/')
 echo "reference (1 rank, newton pair on): broken bonds after 200 steps = $broken_ref"
@@ -38,4 +45,12 @@ for t in np1off np2 np4 np2off; do
   awk -v a="$broken_ref" -v b="$b" -v t="$t" 'BEGIN { d=(a-b)/a; if (d<0) d=-d;
       printf "%s broken bonds %s vs %s (rel diff %.4f)\n", t, b, a, d; exit (d > 0.01) }' || status=1
 done
+awk 'FNR==NR { if (FNR>9) for (k=2;k<=4;k++) ref[FNR,k]=$k; next }
+     FNR>9 { for (k=2;k<=4;k++) { d=ref[FNR,k]-$k; if (d<0) d=-d; if (d>m) m=d } }
+     END { printf "rolling friction, 2 ranks newton off: positions max diff %.3g m (limit 1e-8 m)\n", m; exit (m > 1e-8) }' \
+    pos_roll.dump pos_roll2off.dump || status=1
+awk 'FNR==NR { if (FNR>9) for (k=2;k<=4;k++) ref[FNR,k]=$k; next }
+     FNR>9 { for (k=2;k<=4;k++) { d=ref[FNR,k]-$k; if (d<0) d=-d; if (d>m) m=d } }
+     END { printf "rolling friction vs none: positions max diff %.3g m (must exceed 1e-7 m)\n", m; exit !(m > 1e-7) }' \
+    pos_spin.dump pos_roll.dump || status=1
 exit $status
