@@ -47,6 +47,34 @@ for np in 1 2; do
   done < "$ref"
 done
 
+# decks/prep/cut.in: the tiny packing without its bottom 0.2 m keeps exactly
+# the spheres above (counted here from the data file: atom-ID molecule type
+# diameter density x y z), and the deck runs on it
+orig=$work/packs/runway_w0.25_hc0.06_hs0.4_d0.02-0.03.data
+"$lmp" -in "$decks/prep/cut.in" -var in "$orig" -var cut 0.2 -var out "$work/cut.data" -screen none -log cut.log ||
+  { echo "FAIL: cut.in failed"; tail -n 3 cut.log; status=1; }
+kept=$(awk '/^Atoms/ {on = 1; next} on && NF == 0 && n > 0 {exit} on && NF >= 8 {n++; z[n] = $8} END {
+              zmin = 1e30; for (k = 1; k <= n; k++) if (z[k] < zmin) zmin = z[k]
+              for (k = 1; k <= n; k++) if (z[k] >= zmin + 0.2) m++; print m + 0 }' "$orig")
+got=$(grep '^RESULT cut' cut.log | tr ' ' '\n' | awk -F= '$1 == "natoms" {print $2}')
+if [ -n "$got" ] && [ "$got" = "$kept" ]; then echo "cut.in: $got spheres kept = $kept above the cut"
+else echo "FAIL: cut.in kept '$got' spheres, $kept lie above the cut"; status=1; fi
+(mkdir -p cut && cd cut && "$lmp" -in "$decks/runway/runway.in" -var pack "$work/cut.data" -var hs 0.2 "${tiny[@]}" -screen none -log log.lammps) ||
+  { echo "FAIL: runway.in on the cut packing"; tail -n 3 cut/log.lammps; status=1; }
+grep -q '^RESULT runway.*sand_thickness_m=0.2 ' cut/log.lammps && echo "cut packing: $(grep '^RESULT runway' cut/log.lammps | cut -c1-90)" ||
+  { echo "FAIL: no RESULT on the cut packing"; status=1; }
+cut_error() {    # regex, then -var overrides
+  local regex=$1 rc=0; shift
+  "$lmp" -in "$decks/prep/cut.in" "$@" -screen none -log err.log > err.out 2>&1 < /dev/null || rc=$?
+  if [ $rc -ne 0 ] && cat err.log err.out | grep -Eq "^ERROR: cut.in: $regex"; then echo "ok: cut.in $* -> $(cat err.log err.out | grep -E "^ERROR: cut.in: $regex" | head -n 1)"
+  else echo "FAIL: cut.in $* gave rc $rc without '$regex'"; status=1; fi
+}
+cut_error "give -var in <packing> and -var out <new packing>" -var in "$orig"
+cut_error "in = /nonexistent.data: no such file" -var in /nonexistent.data -var out x.data
+cut_error "cut = -1 m must be positive" -var in "$orig" -var out x.data -var cut -1
+cut_error "out = $work/cut.data exists \(overwrite with -var force yes\)" -var in "$orig" -var out "$work/cut.data" -var cut 0.1
+cut_error "cut = 5 m leaves nothing of the 0.4599 m deep packing" -var in "$orig" -var out x.data -var cut 5
+
 # bad or contradictory inputs: a clear message naming the value, non-zero exit
 expect_error() {    # regex, then -var overrides (they go first: the first definition of an index variable wins)
   local regex=$1 rc=0; shift
