@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # decks/validation/concrete.in and sand.in: a tiny end-to-end shot of each
 # (every output file written, a RESULT with a positive DOP, the nose at rest
-# inside the target; the sand settled under gravity), and every refusal of a bad or contradictory variable
+# inside the target; the sand settled under gravity first), and every
+# refusal of a bad or contradictory variable
 # (before any packing is made).
 #   test_validation.sh <lmp> <decks-dir>
 set -euo pipefail
@@ -13,7 +14,7 @@ status=0
 concrete=(-var decks "$decks" -var radius 0.16 -var depth 0.8 -var dmin 0.02 -var dmax 0.03 -var v0 150
           -var packdir "$work/packs" -var ncompact 4000 -var nrelax 1000)
 sand=(-var decks "$decks" -var width 0.06 -var depth 0.35 -var dmin 0.006 -var dmax 0.01 -var v0 200
-      -var packdir "$work/packs" -var ncompact 4000 -var nrelax 1000)
+      -var packdir "$work/packs" -var ncompact 4000 -var nrelax 1000 -var gravity 9.80665)
 for deck in concrete sand; do
   if [ $deck = concrete ]; then args=("${concrete[@]}"); else args=("${sand[@]}"); fi
   mkdir -p $deck
@@ -29,8 +30,8 @@ for deck in concrete sand; do
   awk -v d="$dop" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: $deck: DOP $dop"; status=1; }
   [ "$bottomed" = 0 ] || { echo "FAIL: $deck: the shot reached the bottom"; status=1; }
 done
-# the sand deck settles under gravity by default: the held rim carries the
-# weight and the bonds broken by settling have their own dump
+# the tiny sand shot settles under gravity (-var gravity): the held rim
+# carries the weight and the bonds broken by settling have their own dump
 support=$(grep '^RESULT validation' sand/log.lammps | tr ' ' '\n' | awk -F= '$1 == "settle_support" {print $2}')
 echo "sand: settle_support = $support (limit 0.9-1.1)"
 awk -v s="$support" 'BEGIN { exit !(s >= 0.9 && s <= 1.1) }' || { echo "FAIL: sand: the rim does not carry the weight"; status=1; }
