@@ -50,4 +50,13 @@ done < "$ref"
 ft=$(grep '^RESULT' log_ten | tail -n 1 | sed 's/.*max_stress_Pa=\([-0-9.e+]*\).*/\1/')
 awk -v ft="$ft" -v fc="$peak_Pa" 'BEGIN { printf "tension: ft %.4g Pa, fc/ft %.3g (limits 3-15)\n", ft, fc / ft;
      exit !(ft > 0 && fc / ft > 3 && fc / ft < 15) }' || status=1
+# rolling friction of unbonded pairs (-var c_mur): passed on to pair_coeff,
+# and the modulus, set by the intact bonds, unchanged within 1%
+"$lmp" -in "$decks/calibration/uniaxial.in" -var data cube.data -var c_mur 0.3 -var out rolling.csv \
+  -var params "$decks/calibration/concrete_calibrated.params" -var rate 0.02 -var dstrain 1e-6 -var image no \
+  -screen none -log log_roll
+grep -q '^pair_coeff .* rolling 0.3$' log_roll || { echo "FAIL: c_mur not passed to pair_coeff"; status=1; }
+mod_r=$("$(dirname "$lmp")/dem-stress-strain" rolling.csv | tail -n 1 | awk '{print $4 * 1e9}')
+awk -v a="$mod_r" -v b="$modulus_Pa" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d;
+     printf "rolling 0.3: modulus %.4g Pa vs %.4g Pa (rel. diff %.4f, limit 0.01)\n", a, b, d; exit (d > 0.01) }' || status=1
 exit $status
