@@ -12,7 +12,8 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS
 out="${RUNWAYDEM_OUT:-runs/main}"
 mkdir -p "$out"
 cd "$out"
-np=$(nproc 2>/dev/null || echo 2); [ "$np" -gt 2 ] && np=2
+# the cores (nproc alone would return OMP_NUM_THREADS, exported above)
+np=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc 2>/dev/null || echo 2); [ "$np" -gt 2 ] && np=2
 mpirun -np "$np" "$root/build/lmp" -in "$root/decks/runway/runway.in" -var decks "$root/decks" "$@" -log log.lammps
 "$root/build/dem-collect" . -o dataset.csv --force --quiet --decel-png deceleration.png
 echo "main: outputs in $out (log.lammps, deceleration.txt/.png, broken_bonds.dump, section.png, final.dump, dataset.csv)"

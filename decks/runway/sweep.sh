@@ -43,7 +43,8 @@ done
 extra=("$@")
 [[ $np =~ ^[1-9][0-9]*$ ]] || die "--np $np is not a positive integer"
 [[ $jobs =~ ^[0-9]+$ ]] || die "--jobs $jobs is not a non-negative integer"
-[ "$jobs" -gt 0 ] || jobs=$(( $(nproc) / np > 0 ? $(nproc) / np : 1 ))
+ncores=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc 2>/dev/null || echo 1)    # nproc alone obeys OMP_NUM_THREADS
+[ "$jobs" -gt 0 ] || jobs=$(( ncores / np > 0 ? ncores / np : 1 ))
 [ -f "$design" ] || die "--design $design: no such file"
 command -v "$lmp" > /dev/null || die "--lmp $lmp: not found"
 export OMPI_ALLOW_RUN_AS_ROOT=${OMPI_ALLOW_RUN_AS_ROOT:-1} OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}
