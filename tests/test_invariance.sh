@@ -26,6 +26,12 @@ run 1 on spin -var spin 2000
 run 1 on roll -var spin 2000 -var rolling 0.3
 run 2 off roll2off -var spin 2000 -var rolling 0.3
 status=0
+posdiff() {  # largest coordinate difference of two position dumps (same atoms, sorted by id; 9 header lines)
+  [ -s "$1" ] && [ -s "$2" ] || return 1
+  awk 'FNR==NR { if (FNR>9) for (k=2;k<=4;k++) ref[FNR,k]=$k; next }
+       FNR>9 { for (k=2;k<=4;k++) { d=ref[FNR,k]-$k; if (d<0) d=-d; if (d>m) m=d } }
+       END { printf "%.17g\n", m }' "$1" "$2"
+}
 broken_ref=$(grep '^RESULT' log_ref | tail -n 1 | sed 's/.*broken_total=\([0-9.]*\).*/\1/')
 echo "reference (1 rank, newton pair on): broken bonds after 200 steps = $broken_ref"
 [ "${broken_ref%.*}" -gt 0 ] || { echo "FAIL: no bond broke in the reference run"; status=1; }
@@ -37,20 +43,17 @@ for t in np1off np2 np4 np2off; do
        END { printf "'"$t"' forces: %d non-zero components, max rel diff %.3g (limit 1e-12)\n", nz, m;
              exit (m > 1e-12 || nz < 1000) }' \
       forces_ref.dump "forces_$t.dump" || status=1
-  awk 'FNR==NR { if (FNR>9) for (k=2;k<=4;k++) ref[FNR,k]=$k; next }
-       FNR>9 { for (k=2;k<=4;k++) { d=ref[FNR,k]-$k; if (d<0) d=-d; if (d>m) m=d } }
-       END { printf "'"$t"' positions after 200 steps: max diff %.3g m (limit 1e-8 m = 1e-6 d)\n", m; exit (m > 1e-8) }' \
-      pos_ref.dump "pos_$t.dump" || status=1
+  d=$(posdiff pos_ref.dump "pos_$t.dump") || { echo "FAIL: $t: no positions"; status=1; }
+  printf "%s positions after 200 steps: max diff %.3g m (limit 1e-8 m = 1e-6 d)\n" "$t" "$d"
+  awk -v d="$d" 'BEGIN { exit (d > 1e-8) }' || status=1
   b=$(grep '^RESULT' "log_$t" | tail -n 1 | sed 's/.*broken_total=\([0-9.]*\).*/\1/')
   awk -v a="$broken_ref" -v b="$b" -v t="$t" 'BEGIN { d=(a-b)/a; if (d<0) d=-d;
       printf "%s broken bonds %s vs %s (rel diff %.4f)\n", t, b, a, d; exit (d > 0.01) }' || status=1
 done
-awk 'FNR==NR { if (FNR>9) for (k=2;k<=4;k++) ref[FNR,k]=$k; next }
-     FNR>9 { for (k=2;k<=4;k++) { d=ref[FNR,k]-$k; if (d<0) d=-d; if (d>m) m=d } }
-     END { printf "rolling friction, 2 ranks newton off: positions max diff %.3g m (limit 1e-8 m)\n", m; exit (m > 1e-8) }' \
-    pos_roll.dump pos_roll2off.dump || status=1
-awk 'FNR==NR { if (FNR>9) for (k=2;k<=4;k++) ref[FNR,k]=$k; next }
-     FNR>9 { for (k=2;k<=4;k++) { d=ref[FNR,k]-$k; if (d<0) d=-d; if (d>m) m=d } }
-     END { printf "rolling friction vs none: positions max diff %.3g m (must exceed 1e-7 m)\n", m; exit !(m > 1e-7) }' \
-    pos_spin.dump pos_roll.dump || status=1
+d=$(posdiff pos_roll.dump pos_roll2off.dump) || { echo "FAIL: no rolling positions"; status=1; }
+printf "rolling friction, 2 ranks newton off: positions max diff %.3g m (limit 1e-8 m)\n" "$d"
+awk -v d="$d" 'BEGIN { exit (d > 1e-8) }' || status=1
+d=$(posdiff pos_spin.dump pos_roll.dump) || { echo "FAIL: no spin positions"; status=1; }
+printf "rolling friction vs none: positions max diff %.3g m (must exceed 1e-7 m)\n" "$d"
+awk -v d="$d" 'BEGIN { exit !(d > 1e-7) }' || status=1
 exit $status

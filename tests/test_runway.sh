@@ -63,12 +63,18 @@ else echo "FAIL: cut.in kept '$got' spheres, $kept lie above the cut"; status=1;
   { echo "FAIL: runway.in on the cut packing"; tail -n 3 cut/log.lammps; status=1; }
 grep -q '^RESULT runway.*sand_thickness_m=0.2 ' cut/log.lammps && echo "cut packing: $(grep '^RESULT runway' cut/log.lammps | cut -c1-90)" ||
   { echo "FAIL: no RESULT on the cut packing"; status=1; }
-cut_error() {    # regex, then -var overrides
-  local regex=$1 rc=0; shift
-  "$lmp" -in "$decks/prep/cut.in" "$@" -screen none -log err.log > err.out 2>&1 < /dev/null || rc=$?
-  if [ $rc -ne 0 ] && cat err.log err.out | grep -Eq "^ERROR: cut.in: $regex"; then echo "ok: cut.in $* -> $(cat err.log err.out | grep -E "^ERROR: cut.in: $regex" | head -n 1)"
-  else echo "FAIL: cut.in $* gave rc $rc without '$regex'"; status=1; fi
+# refuse <deck> <regex> -var overrides...: the deck exits non-zero with an
+# ERROR line matching regex (the overrides go first: the first definition of
+# an index variable wins; tail_args follow them)
+tail_args=()
+refuse() {
+  local in=$1 regex=$2 rc=0 hit; shift 2
+  "$lmp" -in "$in" "$@" "${tail_args[@]}" -screen none -log err.log > err.out 2>&1 < /dev/null || rc=$?
+  hit=$(cat err.log err.out | grep -E "^ERROR.*$regex" | head -n 1)
+  if [ $rc -ne 0 ] && [ -n "$hit" ]; then echo "ok: $(basename "$in") $* -> $hit"
+  else echo "FAIL: $(basename "$in") $* gave rc $rc without '$regex'"; tail -n 3 err.log; status=1; fi
 }
+cut_error() { tail_args=(); refuse "$decks/prep/cut.in" "$@"; }
 cut_error "give -var in <packing> and -var out <new packing>" -var in "$orig"
 cut_error "in = /nonexistent.data: no such file" -var in /nonexistent.data -var out x.data
 cut_error "cut = -1 m must be positive" -var in "$orig" -var out x.data -var cut -1
@@ -76,13 +82,7 @@ cut_error "out = $work/cut.data exists \(overwrite with -var force yes\)" -var i
 cut_error "cut = 5 m leaves nothing of the 0.4599 m deep packing" -var in "$orig" -var out x.data -var cut 5
 
 # bad or contradictory inputs: a clear message naming the value, non-zero exit
-expect_error() {    # regex, then -var overrides (they go first: the first definition of an index variable wins)
-  local regex=$1 rc=0; shift
-  "$lmp" -in "$decks/runway/runway.in" "$@" "${tiny[@]}" -screen none -log err.log > err.out 2>&1 < /dev/null || rc=$?
-  if [ $rc -ne 0 ] && cat err.log err.out | grep -Eq "$regex"; then
-    echo "ok: $* -> $(cat err.log err.out | grep -E "$regex" | head -n 1)"
-  else echo "FAIL: $* gave rc $rc without '$regex'"; tail -n 3 err.log; status=1; fi
-}
+expect_error() { tail_args=("${tiny[@]}"); refuse "$decks/runway/runway.in" "$@"; }
 expect_error "slab hc = 0.05 m is thinner than two elements" -var hc 0.05
 expect_error "mass = -3 kg must be positive" -var mass -3
 expect_error "v0 = 0 m/s must be positive" -var v0 0
