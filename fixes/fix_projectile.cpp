@@ -47,7 +47,7 @@ static constexpr int NRESTART = 25;    // a count, then the state (with the cont
 /* ---------------------------------------------------------------------- */
 
 FixProjectile::FixProjectile(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), mass(0.0), dof(1), fcontact{0, 0, 0}, tcontact{0, 0, 0}, faxial(0.0),
+    Fix(lmp, narg, arg), mass(0.0), dof(1), nsym(1), fcontact{0, 0, 0}, tcontact{0, 0, 0}, faxial(0.0),
     ncontact(0), kn_user(0.0), beta(0.0), mu_fric(0.0), vslip(1e-3), gravity_flag(0),
     gvec{0, 0, 0}, maxdepth(0.0), maxdecel(0.0), plane_flag(0), plane_ref(TIP), crossed(0), plane_depth(0.0),
     vresidual(0.0), stop_rest(0), stop_rebound(0), stop_depth_flag(0), stopped(0), touched(0),
@@ -159,6 +159,18 @@ FixProjectile::FixProjectile(LAMMPS *lmp, int narg, char **arg) :
       need(iarg, 1, "dof");
       dof = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (dof != 1 && dof != 6) error->all(FLERR, "Illegal fix projectile command: dof {} must be 1 or 6", dof);
+      iarg += 2;
+    } else if (kw == "symmetry") {
+      need(iarg, 1, "symmetry");
+      const std::string how = arg[iarg + 1];
+      if (how == "none")
+        nsym = 1;
+      else if (how == "half")
+        nsym = 2;
+      else if (how == "quarter")
+        nsym = 4;
+      else
+        error->all(FLERR, "Illegal fix projectile command: symmetry '{}' must be none, half or quarter", how);
       iarg += 2;
     } else if (kw == "kn") {
       need(iarg, 1, "kn");
@@ -275,6 +287,9 @@ FixProjectile::FixProjectile(LAMMPS *lmp, int narg, char **arg) :
   for (int k = 0; k < 3; k++) axis0[k] = axis[k] = dir[k] / dlen;
   if (dof == 1 && (veldir_set || omega_set))
     error->all(FLERR, "Illegal fix projectile command: veldir and omega need dof 6");
+  if (nsym > 1 && dof != 1)
+    error->all(FLERR, "Illegal fix projectile command: symmetry {} needs dof 1 (a sector of the target cannot "
+                      "balance lateral forces or torques)", nsym == 2 ? "half" : "quarter");
   double vd[3] = {axis0[0], axis0[1], axis0[2]};
   if (veldir_set) {
     const double vlen = sqrt(MathExtra::dot3(veldir, veldir));
@@ -648,6 +663,17 @@ void FixProjectile::contact_forces()
     tcontact[k] = all[3 + k];
   }
   faxial = all[6];
+  // symmetry: the group is one of nsym mirror-image sectors about planes
+  // through the axis; the whole target's force is nsym times the sector's
+  // axial force, its lateral force and torque cancel between the mirror images
+  if (nsym > 1) {
+    const double fa = nsym * MathExtra::dot3(fcontact, axis0);
+    for (int k = 0; k < 3; k++) {
+      fcontact[k] = fa * axis0[k];
+      tcontact[k] = 0.0;
+    }
+    faxial *= nsym;
+  }
   ncontact = static_cast<int>(all[7]);
   if (ncontact > 0) touched = 1;
 }

@@ -51,6 +51,43 @@ TEST_F(FixProjectileTest, PenaltyForceIsStiffnessTimesOverlap)
   EXPECT_NEAR(out(4), 10.0 * 60 * 1e-5, 1e-12);
 }
 
+TEST_F(FixProjectileTest, SymmetrySectorScalesAxialForceAndDropsLateral)
+{
+  // one sphere off the axis touches an ogive nose (a lateral and an axial
+  // force component) of a very heavy body at constant speed; with symmetry
+  // quarter (half) the body feels 4 (2) times the sector's axial force and no
+  // lateral force, while the sphere feels the same force
+  auto shot = [&](const std::string &sym, double fbody[3], double fsph[3], double &faxial) {
+    commands({"clear"});
+    box();
+    commands({"create_atoms 1 single 0.006 0.002 -0.012", "set atom 1 diameter 0.01", "set atom 1 density 2000",
+              "fix p all projectile nose ogive 3 caliber 0.03 length 0.2 mass 1e12 tip 0 0 0 dir 0 0 -1 "
+              "vel 10 kn 2e6" + sym,
+              "timestep 1e-5", "run 150"});    // the tip 3 mm below the sphere's centre
+    const double *fc = fix_vec("fcontact");
+    for (int k = 0; k < 3; k++) {
+      fbody[k] = fc[k];
+      fsph[k] = lmp->atom->f[local(1)][k];
+    }
+    faxial = out(8);
+  };
+  double f1[3], s1[3], a1, f4[3], s4[3], a4, f2[3], s2[3], a2;
+  shot("", f1, s1, a1);
+  ASSERT_GT(a1, 1.0) << "no contact";
+  ASSERT_GT(std::fabs(f1[0]), 0.1 * a1) << "the contact has no lateral component";
+  shot(" symmetry quarter", f4, s4, a4);
+  shot(" symmetry half", f2, s2, a2);
+  EXPECT_NEAR(a4, 4.0 * a1, 1e-12 * a1);
+  EXPECT_NEAR(a2, 2.0 * a1, 1e-12 * a1);
+  EXPECT_NEAR(f4[2], 4.0 * f1[2], 1e-12 * a1);
+  EXPECT_EQ(f4[0], 0.0);
+  EXPECT_EQ(f4[1], 0.0);
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(s4[k], s1[k], 1e-12 * a1) << "sphere force " << k;
+  // the resisting axial force is the contact force against the axis (dir 0 0 -1): up, + z
+  EXPECT_NEAR(f4[2], a4, 1e-12 * a4);
+  EXPECT_NEAR(out(7), a2 / 1e12 / 9.80665, 1e-12 * a2 / 1e12);
+}
+
 TEST_F(FixProjectileTest, MomentumConservedInFreeCollision)
 {
   // an ogive of 1 kg at 20 m/s hits a free 0.5 kg sphere head-on (off-axis slightly,
@@ -137,6 +174,8 @@ TEST_F(FixProjectileTest, BadKeywords)
   TEST_FAILURE("cone nose length -0.1.* must be > 0", command(base + "nose cone length -0.1 mass 1"));
   TEST_FAILURE("wall needs density \\(the mass follows from both\\)", command(base + "nose flat mass 1 wall 0.01"));
   TEST_FAILURE("nose is required", command("fix p all projectile caliber 0.076 length 0.48 tip 0 0 0 mass 1"));
+  TEST_FAILURE("symmetry 'third' must be none, half or quarter", command(base + "nose flat mass 1 symmetry third"));
+  TEST_FAILURE("symmetry quarter needs dof 1", command(base + "nose flat mass 1 symmetry quarter dof 6"));
   TEST_FAILURE("length is required", command("fix p all projectile caliber 0.076 tip 0 0 0 nose flat mass 1"));
 }
 
