@@ -9,7 +9,7 @@
 # sphere well inside the coarse zone coarse (above the base band, where the
 # z seam of the periodic compaction leaves a few fine spheres), the largest
 # coarse x dmax;
-# (4) the refusals of bad grading variables.
+# (4) the refusals of bad grading and shape variables.
 #   test_packing.sh <lmp> <deck>
 set -euo pipefail
 lmp=$1 deck=$2
@@ -80,4 +80,7 @@ refuse "faces flat cannot be graded" -var faces flat -var core 0.03 -var coarse 
 refuse "zgrade = 0.2 m must lie in \(0, lz = 0.1\)" -var core 0.03 -var coarse 2 -var zgrade 0.2
 refuse "contact = linear: use auto, hooke or hertz" -var contact linear
 refuse "a graded packing needs contact hertz" -var core 0.03 -var coarse 2 -var contact hooke
+refuse "shape = sphere: use box, cylinder or quarter" -var shape sphere
+refuse "a quarter cylinder of radius 0.12 m does not fit the 0.1 x 0.1 m box" -var shape quarter -var radius 0.12
+refuse "a quarter cylinder cannot be graded \(core = 0.03 m\)" -var shape quarter -var radius 0.1 -var core 0.03 -var coarse 2
 exit $status

@@ -55,6 +55,44 @@ res_g=$(grep '^RESULT validation' graded/log.lammps | tail -n 1)
 echo "graded: $res_g"
 dop_g=$(echo "$res_g" | tr ' ' '\n' | awk -F= '$1 == "dop_m" {print $2}')
 awk -v d="$dop_g" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: graded DOP $dop_g"; status=1; }
+# symmetry quarter: (1) a quarter of the tiny concrete packing itself: the
+# kept spheres are those with x >= cx, y >= cy of the data file, the spheres
+# touching a symmetry plane end where they started normal to it, with zero
+# normal velocity, and none crossed a plane; (2) a quarter packing made by
+# pack.in (shape quarter): every centre inside the quarter disc
+full_pack="$work/packs/concrete_r0.16_h0.8_d0.02-0.03.data"
+mkdir -p quarter quarter2
+(cd quarter && "$lmp" -in "$decks/validation/concrete.in" -var symmetry quarter -var pack "$full_pack" "${concrete[@]}" \
+   -screen none -log log.lammps) || { echo "FAIL: concrete.in -var symmetry quarter failed"; tail -n 5 quarter/log.lammps; status=1; }
+res_q=$(grep '^RESULT validation' quarter/log.lammps | tail -n 1)
+echo "quarter of the tiny packing: $res_q"
+field() { echo "$1" | tr ' ' '\n' | awk -F= -v k="$2" '$1 == k {print $2}'; }
+nq=$(field "$res_q" natoms)
+# the data file's quarter (Atoms: id mol type diameter density x y z)
+read -r cx cy nkeep < <(awk '/^Atoms/ {a = 1; next} a && NF >= 8 {n++; x[n] = $6; y[n] = $7;
+    if (n == 1 || $6 < x0) x0 = $6; if (n == 1 || $6 > x1) x1 = $6; if (n == 1 || $7 < y0) y0 = $7; if (n == 1 || $7 > y1) y1 = $7}
+  a && NF == 0 && n > 0 {exit}
+  END {cx = (x0 + x1) / 2; cy = (y0 + y1) / 2; for (i = 1; i <= n; i++) if (x[i] >= cx && y[i] >= cy) k++; printf "%.9g %.9g %d\n", cx, cy, k}' "$full_pack")
+echo "quarter: the data file has $nkeep spheres with x >= $cx, y >= $cy; the deck kept $nq"
+[ "$nq" = "$nkeep" ] || { echo "FAIL: quarter: kept $nq spheres, the data file's quarter has $nkeep"; status=1; }
+[ "$(field "$res_q" symmetry_crossed)" = 0 ] || { echo "FAIL: quarter: spheres crossed a symmetry plane"; status=1; }
+awk -v d="$(field "$res_q" dop_m)" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: quarter DOP $(field "$res_q" dop_m)"; status=1; }
+# plane spheres: final x (y) = initial x (y) and vx (vy) = 0 (final.dump: id type x y z vx vy vz ...)
+awk -v cx="$cx" -v cy="$cy" 'FNR == NR { if ($0 ~ /^Atoms/) a = 1; else if (a && NF >= 8) { x[$1] = $6; y[$1] = $7; r[$1] = $4 / 2; n++ } else if (a && NF == 0 && n > 0) a = 0; next }
+  /^ITEM: ATOMS/ {b = 1; next}
+  b { id = $1; if (x[id] - cx < r[id]) { nx++; if ((x[id] - $3)^2 > 1e-12 || $6 != 0) bad++ }
+      if (y[id] - cy < r[id]) { ny++; if ((y[id] - $4)^2 > 1e-12 || $7 != 0) bad++ } }
+  END { printf "quarter: %d spheres on x = cx, %d on y = cy, %d moved normal to their plane\n", nx, ny, bad; exit !(nx > 10 && ny > 10 && bad == 0) }' \
+  "$full_pack" quarter/final.dump || { echo "FAIL: quarter: the symmetry planes' spheres"; status=1; }
+(cd quarter2 && "$lmp" -in "$decks/validation/concrete.in" -var symmetry quarter "${concrete[@]}" -screen none -log log.lammps) ||
+  { echo "FAIL: concrete.in -var symmetry quarter (own packing) failed"; tail -n 5 quarter2/log.lammps; status=1; }
+qpack="$work/packs/concrete_r0.16_h0.8_d0.02-0.03_quarter.data"
+awk '/^Atoms/ {a = 1; next} a && NF >= 8 {n++; if ($6 < 0 || $7 < 0 || $6 * $6 + $7 * $7 > 0.16 * 0.16) bad++} a && NF == 0 && n > 0 {exit}
+  END {printf "quarter packing: %d spheres, %d outside the quarter disc\n", n, bad; exit !(n > 100 && bad == 0)}' "$qpack" ||
+  { echo "FAIL: pack.in shape quarter"; status=1; }
+res_q2=$(grep '^RESULT validation' quarter2/log.lammps | tail -n 1)
+echo "own quarter packing: $res_q2"
+awk -v d="$(field "$res_q2" dop_m)" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: own quarter DOP"; status=1; }
 expect_error() {    # deck regex -var overrides...
   local deck=$1 regex=$2 rc=0; shift 2
   "$lmp" -in "$decks/validation/$deck.in" "$@" -var decks "$decks" -screen none -log err.log > err.out 2>&1 < /dev/null || rc=$?
@@ -97,4 +135,6 @@ expect_error sand "core = 0.02 m is narrower than a calibre plus two elements \(
 expect_error sand "core = 0.04 m leaves less than two coarse elements to the half-width 0.05 m" -var core 0.04 -var coarse 2
 expect_error concrete "has largest spheres of 0.0[23][0-9]* m, not coarse x dmax = 0.06 m" -var radius 0.5 -var core 0.2 -var coarse 2 \
   -var pack "$work/packs/concrete_r0.16_h0.8_d0.02-0.03.data" "${concrete[@]}"
+expect_error concrete "symmetry = half: use none or quarter" -var symmetry half
+expect_error concrete "symmetry quarter cannot be graded \(core = 0.2 m\)" -var symmetry quarter -var core 0.2 -var coarse 2
 exit $status
