@@ -57,8 +57,8 @@ dop_g=$(echo "$res_g" | tr ' ' '\n' | awk -F= '$1 == "dop_m" {print $2}')
 awk -v d="$dop_g" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: graded DOP $dop_g"; status=1; }
 # symmetry quarter: (1) a quarter of the tiny concrete packing itself: the
 # kept spheres are those with x >= cx, y >= cy of the data file, the spheres
-# touching a symmetry plane end where they started normal to it, with zero
-# normal velocity, and none crossed a plane; (2) a quarter packing made by
+# touching a symmetry plane (those touching both: the nearer) end where they
+# started normal to it, with zero normal velocity, and none crossed a plane; (2) a quarter packing made by
 # pack.in (shape quarter): every centre inside the quarter disc
 full_pack="$work/packs/concrete_r0.16_h0.8_d0.02-0.03.data"
 mkdir -p quarter quarter2
@@ -80,8 +80,9 @@ awk -v d="$(field "$res_q" dop_m)" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL
 # plane spheres: final x (y) = initial x (y) and vx (vy) = 0 (final.dump: id type x y z vx vy vz ...)
 awk -v cx="$cx" -v cy="$cy" 'FNR == NR { if ($0 ~ /^Atoms/) a = 1; else if (a && NF >= 8) { x[$1] = $6; y[$1] = $7; r[$1] = $4 / 2; n++ } else if (a && NF == 0 && n > 0) a = 0; next }
   /^ITEM: ATOMS/ {b = 1; next}
-  b { id = $1; if (x[id] - cx < r[id]) { nx++; if ((x[id] - $3)^2 > 1e-12 || $6 != 0) bad++ }
-      if (y[id] - cy < r[id]) { ny++; if ((y[id] - $4)^2 > 1e-12 || $7 != 0) bad++ } }
+  b { id = $1; dx = x[id] - cx; dy = y[id] - cy; ri = r[id]
+      if (dx < ri && (dy >= ri || dx <= dy)) { nx++; if ((x[id] - $3)^2 > 1e-12 || $6 != 0) bad++ }
+      if (dy < ri && (dx >= ri || dy < dx)) { ny++; if ((y[id] - $4)^2 > 1e-12 || $7 != 0) bad++ } }
   END { printf "quarter: %d spheres on x = cx, %d on y = cy, %d moved normal to their plane\n", nx, ny, bad; exit !(nx > 10 && ny > 10 && bad == 0) }' \
   "$full_pack" quarter/final.dump || { echo "FAIL: quarter: the symmetry planes' spheres"; status=1; }
 (cd quarter2 && "$lmp" -in "$decks/validation/concrete.in" -var symmetry quarter "${concrete[@]}" -screen none -log log.lammps) ||
