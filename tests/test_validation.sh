@@ -85,6 +85,15 @@ awk -v cx="$cx" -v cy="$cy" 'FNR == NR { if ($0 ~ /^Atoms/) a = 1; else if (a &&
       if (dy < ri && (dx >= ri || dy < dx)) { ny++; if ((y[id] - $4)^2 > 1e-12 || $7 != 0) bad++ } }
   END { printf "quarter: %d spheres on x = cx, %d on y = cy, %d moved normal to their plane\n", nx, ny, bad; exit !(nx > 10 && ny > 10 && bad == 0) }' \
   "$full_pack" quarter/final.dump || { echo "FAIL: quarter: the symmetry planes' spheres"; status=1; }
+# quadrant 3 of the same packing (mirrored about both planes): the data file's x < cx, y < cy
+mkdir -p quarter3
+(cd quarter3 && "$lmp" -in "$decks/validation/concrete.in" -var symmetry quarter -var quadrant 3 -var pack "$full_pack" \
+   "${concrete[@]}" -screen none -log log.lammps) || { echo "FAIL: concrete.in -var quadrant 3 failed"; tail -n 5 quarter3/log.lammps; status=1; }
+res_q3=$(grep '^RESULT validation' quarter3/log.lammps | tail -n 1)
+n3=$(awk -v cx="$cx" -v cy="$cy" '/^Atoms/ {a = 1; next} a && NF >= 8 {n++; if ($6 < cx && $7 < cy) k++} a && NF == 0 && n > 0 {exit} END {print k}' "$full_pack")
+echo "quadrant 3: the data file has $n3 spheres with x < cx, y < cy; the deck kept $(field "$res_q3" natoms), DOP $(field "$res_q3" dop_m) m"
+[ "$(field "$res_q3" natoms)" = "$n3" ] || { echo "FAIL: quadrant 3 kept $(field "$res_q3" natoms) spheres, not $n3"; status=1; }
+awk -v d="$(field "$res_q3" dop_m)" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: quadrant 3 DOP"; status=1; }
 (cd quarter2 && "$lmp" -in "$decks/validation/concrete.in" -var symmetry quarter "${concrete[@]}" -screen none -log log.lammps) ||
   { echo "FAIL: concrete.in -var symmetry quarter (own packing) failed"; tail -n 5 quarter2/log.lammps; status=1; }
 qpack="$work/packs/concrete_r0.16_h0.8_d0.02-0.03_quarter.data"
@@ -137,5 +146,9 @@ expect_error sand "core = 0.04 m leaves less than two coarse elements to the hal
 expect_error concrete "has largest spheres of 0.0[23][0-9]* m, not coarse x dmax = 0.06 m" -var radius 0.5 -var core 0.2 -var coarse 2 \
   -var pack "$work/packs/concrete_r0.16_h0.8_d0.02-0.03.data" "${concrete[@]}"
 expect_error concrete "symmetry = half: use none or quarter" -var symmetry half
+expect_error concrete "quadrant = 5: use 1, 2, 3 or 4" -var symmetry quarter -var quadrant 5 -var pack "$full_pack" "${concrete[@]}"
+expect_error concrete "quadrant = 2 needs symmetry quarter and a whole-cylinder packing" -var quadrant 2 -var pack "$full_pack" "${concrete[@]}"
+expect_error concrete "quadrant = 2 needs symmetry quarter and a whole-cylinder packing" -var symmetry quarter -var quadrant 2 \
+  -var pack "$work/packs/concrete_r0.16_h0.8_d0.02-0.03_quarter.data" "${concrete[@]}"
 expect_error concrete "symmetry quarter cannot be graded \(core = 0.2 m\)" -var symmetry quarter -var core 0.2 -var coarse 2
 exit $status
