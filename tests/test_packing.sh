@@ -9,7 +9,9 @@
 # sphere well inside the coarse zone coarse (above the base band, where the
 # z seam of the periodic compaction leaves a few fine spheres), the largest
 # coarse x dmax;
-# (4) the refusals of bad grading and shape variables.
+# (2b) shuffle 2000 removes the creation lattice's layering that a
+# straight compaction keeps; (4) the refusals of bad grading, shape and
+# shuffle variables.
 #   test_packing.sh <lmp> <deck>
 set -euo pipefail
 lmp=$1 deck=$2
@@ -36,6 +38,25 @@ for np in 1 2; do
 done
 [ "$(field log_1 natoms)" = "$(field log_2 natoms)" ] || { echo "FAIL: sphere counts differ between 1 and 2 ranks"; status=1; }
 echo "cube: $(field log_1 natoms) spheres on 1 and 2 ranks"
+
+# (2b) shuffle: compacted straight from the creation lattice the centres
+# keep its planes (bin counts along x, y, z scatter about twice as much as
+# random ones: sd / sqrt(mean) 1.65-1.94 measured on this 0.1 m cube);
+# after 2,000 steps of free flight they do not (0.74-1.01)
+here=$(cd "$(dirname "$0")" && pwd)
+for sh in 0 2000; do
+  "$lmp" -in "$deck" -var lx 0.1 -var ly 0.1 -var lz 0.1 -var ncompact 6000 -var nrelax 2000 -var shuffle $sh \
+    -var out "shuf_$sh.data" -screen none -log "log_shuf_$sh"
+  p=$(field "log_shuf_$sh" porosity)
+  read -r lx ly lz < <(awk -v lo=0.01 -v hi=0.09 -v w=0.0015 -f "$here/layering.awk" "shuf_$sh.data" | awk '{print $2, $4, $6}')
+  echo "shuffle $sh: porosity $p, layering sd/sqrt(mean) x $lx y $ly z $lz"
+  if [ $sh = 0 ]; then
+    awk -v a="$lx" -v b="$ly" -v c="$lz" 'BEGIN { exit !(a > 1.4 && b > 1.4 && c > 1.4) }' || { echo "FAIL: no lattice layering without shuffle (the measure is blind)"; status=1; }
+  else
+    awk -v a="$lx" -v b="$ly" -v c="$lz" -v p="$p" 'BEGIN { exit !(a < 1.3 && b < 1.3 && c < 1.3 && p > 0.365 && p < 0.375) }' ||
+      { echo "FAIL: shuffle 2000 left the lattice layering or changed the porosity"; status=1; }
+  fi
+done
 
 # (3) graded packing (and on 2 ranks: the same spheres)
 for np in 1 2; do
@@ -80,6 +101,7 @@ refuse "faces flat cannot be graded" -var faces flat -var core 0.03 -var coarse 
 refuse "zgrade = 0.2 m must lie in \(0, lz = 0.1\)" -var core 0.03 -var coarse 2 -var zgrade 0.2
 refuse "contact = linear: use auto, hooke or hertz" -var contact linear
 refuse "a graded packing needs contact hertz" -var core 0.03 -var coarse 2 -var contact hooke
+refuse "shuffle = -5 steps must not be negative" -var shuffle -5
 refuse "shape = sphere: use box, cylinder or quarter" -var shape sphere
 refuse "a quarter cylinder of radius 0.12 m does not fit the 0.1 x 0.1 m box" -var shape quarter -var radius 0.12
 refuse "a quarter cylinder cannot be graded \(core = 0.03 m\)" -var shape quarter -var radius 0.1 -var core 0.03 -var coarse 2

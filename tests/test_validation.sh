@@ -75,7 +75,11 @@ read -r cx cy nkeep < <(awk '/^Atoms/ {a = 1; next} a && NF >= 8 {n++; x[n] = $6
   END {cx = (x0 + x1) / 2; cy = (y0 + y1) / 2; for (i = 1; i <= n; i++) if (x[i] >= cx && y[i] >= cy) k++; printf "%.9g %.9g %d\n", cx, cy, k}' "$full_pack")
 echo "quarter: the data file has $nkeep spheres with x >= $cx, y >= $cy; the deck kept $nq"
 [ "$nq" = "$nkeep" ] || { echo "FAIL: quarter: kept $nq spheres, the data file's quarter has $nkeep"; status=1; }
-[ "$(field "$res_q" symmetry_crossed)" = 0 ] || { echo "FAIL: quarter: spheres crossed a symmetry plane"; status=1; }
+[ "$(field "$res_q" symmetry_crossed)" = 0 ] || { echo "FAIL: quarter: spheres crossed a symmetry plane through its wall"; status=1; }
+naxis=$(grep -o '[0-9]* on the axis free to cross' quarter/log.lammps | awk '{print $1}')
+echo "quarter: $naxis axis spheres free to cross a plane, $(field "$res_q" symmetry_axis_crossed) did"
+awk -v c="$(field "$res_q" symmetry_axis_crossed)" -v n="$naxis" 'BEGIN { exit !(c != "" && c <= n) }' ||
+  { echo "FAIL: quarter: more axis spheres crossed than were free to"; status=1; }
 awk -v d="$(field "$res_q" dop_m)" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: quarter DOP $(field "$res_q" dop_m)"; status=1; }
 # plane spheres: final x (y) = initial x (y) and vx (vy) = 0 (final.dump: id type x y z vx vy vz ...)
 awk -v cx="$cx" -v cy="$cy" 'FNR == NR { if ($0 ~ /^Atoms/) a = 1; else if (a && NF >= 8) { x[$1] = $6; y[$1] = $7; r[$1] = $4 / 2; n++ } else if (a && NF == 0 && n > 0) a = 0; next }
