@@ -9,7 +9,7 @@
 # sphere well inside the coarse zone coarse (above the base band, where the
 # z seam of the periodic compaction leaves a few fine spheres), the largest
 # coarse x dmax;
-# (2b) shuffle 2000 removes the creation lattice's layering that a
+# (2b) shuffle 2000 (the default for uniform packings) removes the creation lattice's layering that a
 # straight compaction keeps; (4) the refusals of bad grading, shape and
 # shuffle variables.
 #   test_packing.sh <lmp> <deck>
@@ -22,7 +22,7 @@ status=0
 field() { grep '^RESULT' "$1" | tail -n 1 | tr ' ' '\n' | awk -F= -v k="$2" '$1 == k {print $2}'; }
 
 "$lmp" -in "$deck" -var lx 0.2 -var ly 0.2 -var lz 0.2 -var dmin 0.003 -var dmax 0.006 \
-  -var ncompact 0 -var nrelax 0 -var out sampler.data -screen none -log log_sampler
+  -var ncompact 0 -var nrelax 0 -var shuffle 0 -var out sampler.data -screen none -log log_sampler
 n=$(field log_sampler natoms) f=$(field log_sampler mass_fraction_below_dmed) t=$(field log_sampler fuller_target)
 awk -v n="$n" -v f="$f" -v t="$t" 'BEGIN { d = (f - t) / t; if (d < 0) d = -d;
     printf "sampler: %d spheres, mass fraction below the median %.5f, Fuller %.5f (rel. diff %.4f, limit 0.02)\n", n, f, t, d;
@@ -101,7 +101,8 @@ refuse "faces flat cannot be graded" -var faces flat -var core 0.03 -var coarse 
 refuse "zgrade = 0.2 m must lie in \(0, lz = 0.1\)" -var core 0.03 -var coarse 2 -var zgrade 0.2
 refuse "contact = linear: use auto, hooke or hertz" -var contact linear
 refuse "a graded packing needs contact hertz" -var core 0.03 -var coarse 2 -var contact hooke
-refuse "shuffle = -5 steps must not be negative" -var shuffle -5
+refuse "shuffle = -5: give the steps of flight" -var shuffle -5
+refuse "shuffle = 2000: the flight would mix the zones of a graded packing" -var core 0.03 -var coarse 2 -var shuffle 2000
 refuse "shape = sphere: use box, cylinder or quarter" -var shape sphere
 refuse "a quarter cylinder of radius 0.12 m does not fit the 0.1 x 0.1 m box" -var shape quarter -var radius 0.12
 refuse "a quarter cylinder cannot be graded \(core = 0.03 m\)" -var shape quarter -var radius 0.1 -var core 0.03 -var coarse 2
