@@ -82,7 +82,7 @@ tail_args=()
 refuse() {
   local in=$1 regex=$2 rc=0 hit; shift 2
   "$lmp" -in "$in" "$@" "${tail_args[@]}" -screen none -log err.log > err.out 2>&1 < /dev/null || rc=$?
-  hit=$(cat err.log err.out | grep -E "^ERROR.*$regex" | head -n 1)
+  hit=$(cat err.log err.out | grep -E "^ERROR.*$regex" | head -n 1 || true)
   if [ $rc -ne 0 ] && [ -n "$hit" ]; then echo "ok: $(basename "$in") $* -> $hit"
   else echo "FAIL: $(basename "$in") $* gave rc $rc without '$regex'"; tail -n 3 err.log; status=1; fi
 }
@@ -91,7 +91,7 @@ cut_error "give -var in <packing> and -var out <new packing>" -var in "$orig"
 cut_error "in = /nonexistent.data: no such file" -var in /nonexistent.data -var out x.data
 cut_error "cut = -1 m must be positive" -var in "$orig" -var out x.data -var cut -1
 cut_error "out = $work/cut.data exists \(overwrite with -var force yes\)" -var in "$orig" -var out "$work/cut.data" -var cut 0.1
-cut_error "cut = 5 m leaves nothing of the 0.4599 m deep packing" -var in "$orig" -var out x.data -var cut 5
+cut_error "cut = 5 m leaves nothing of the [0-9.]+ m deep packing" -var in "$orig" -var out x.data -var cut 5
 
 # bad or contradictory inputs: a clear message naming the value, non-zero exit
 expect_error() { tail_args=("${tiny[@]}"); refuse "$decks/runway/runway.in" "$@"; }
@@ -114,7 +114,7 @@ expect_error "gravity = -9.8 m/s\^2 must not be negative" -var gravity -9.8
 expect_error "nsettle = 0 with gravity = 9.80665 m/s\^2" -var nsettle 0
 expect_error "sand parameters /nonexistent.params: no such file" -var sand /nonexistent.params
 # a slab thicker than the target the packing holds
-expect_error "is 0.4599 m deep, not hc \+ hs = 0.7 m" -var hc 0.3 -var pack "$work/packs/runway_w0.25_hc0.06_hs0.4_d0.02-0.03.data"
+expect_error "is [0-9.]+ m deep, not hc \+ hs = 0.7 m" -var hc 0.3 -var pack "$work/packs/runway_w0.25_hc0.06_hs0.4_d0.02-0.03.data"
 # the parameters file's c_muc reaches pair_coeff mohr/contact's friction keyword
 { cat "$decks/calibration/concrete_calibrated.params"; echo "variable c_muc index -0.2"; } > muc.params
 expect_error "pair_coeff mohr/contact: sliding friction mu_c = -0.2 must be >= 0" -var concrete "$work/muc.params"

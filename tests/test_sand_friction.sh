@@ -5,8 +5,9 @@
 # cube at 50 kPa, loaded to 2% strain, with the shipped file and with
 # -var s_mur 0. Peak friction angle sin(phi) = q / (q + 2 sigma_3): without
 # rolling friction that of a dense packing of free-rolling spheres (30-45
-# degrees; 39-41 measured), with the file's 0.1 at least 6 degrees more and
-# below 60 (52 measured on this cube and on the 2,226-sphere calibration cube);
+# degrees; 39-41 measured on lattice packings, 42.9 on this shuffled cube), with
+# the file's 0.1 at least 6 degrees more and below 60 (52 measured on lattice
+# cubes, 57.1 on this one, 48.5 on the shuffled 2,226-sphere calibration cube);
 # and a sand file's s_gf reaches bond_coeff (soften).
 #   test_sand_friction.sh <lmp> <decks-dir>
 set -euo pipefail

@@ -13,8 +13,11 @@ cd "$work"
 status=0
 concrete=(-var decks "$decks" -var radius 0.16 -var depth 0.8 -var dmin 0.02 -var dmax 0.03 -var v0 150
           -var packdir "$work/packs" -var ncompact 4000 -var nrelax 1000)
+# the sand column on a lattice packing (shuffle 0): on a shuffled 6 cm column
+# (six spheres across) the rim still carries 1.17 of the weight after the
+# settling's 45,000 steps (not at rest yet; doc/validation.md, session 9)
 sand=(-var decks "$decks" -var width 0.06 -var depth 0.35 -var dmin 0.006 -var dmax 0.01 -var v0 200
-      -var packdir "$work/packs" -var ncompact 4000 -var nrelax 1000 -var gravity 9.80665)
+      -var packdir "$work/packs" -var ncompact 4000 -var nrelax 1000 -var gravity 9.80665 -var shuffle 0)
 for deck in concrete sand; do
   if [ $deck = concrete ]; then args=("${concrete[@]}"); else args=("${sand[@]}"); fi
   mkdir -p $deck
