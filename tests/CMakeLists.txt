@@ -228,6 +228,7 @@ foreach(case
     "ss_empty|${_dss} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty_curve.txt|empty_curve.txt: no data lines"
     "cal_missing|${_dcal} --data /nonexistent.data|--data: File does not exist: /nonexistent.data"
     "cal_params|${_dcal} --data ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty.csv --params ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty.csv --work ${CMAKE_BINARY_DIR}/cal_test_work|empty.csv: no 'variable NAME index VALUE' line"
+    "cal_decks|${_dcal} --data ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty.csv --decks /nonexistent --work ${CMAKE_BINARY_DIR}/cal_test_work3 -o ${CMAKE_BINARY_DIR}/cal_never.params|--decks /nonexistent: no common/keywords.in there"
     "cal_tol|${_dcal} --data ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty.csv --tol 2|--tol: Value 2 not in range"
     "cal_out|${_dcal} --data ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty.csv -o ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty.csv|--out [^ ]*empty.csv exists \\(use --force to replace it\\)"
     "cal_work|${_dcal} --data ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty.csv --work ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/calibration_work -o ${CMAKE_BINARY_DIR}/cal_never.params|holds earlier tests \\(use --force or another folder\\)"

@@ -20,7 +20,7 @@ cd "$work"
 status=0
 phi() {  # phi <tag> [lmp arguments...]: peak friction angle [deg] of one test
   local tag=$1; shift
-  "$lmp" -in "$decks/calibration/triaxial.in" -var data cube.data -var params "$decks/calibration/sand.params" \
+  "$lmp" -in "$decks/calibration/triaxial.in" -var decks "$decks" -var data cube.data -var params "$decks/calibration/sand.params" \
     -var bonded no -var pconf 50e3 -var nramp 10000 -var nconf 2000 -var rate 0.02 -var strain_max 0.02 -var drop -10 \
     -var out "$tag.csv" "$@" -screen none -log "log_$tag" || { echo "FAIL: triaxial.in ($tag)"; tail -n 3 "log_$tag"; return 1; }
   grep '^RESULT triaxial' "log_$tag" | tail -n 1 | tr ' ' '\n' |
@@ -34,7 +34,7 @@ awk -v a="$p0" -v b="$p1" 'BEGIN {
   printf "peak friction angle: %s deg without rolling friction (limit 30-45), %s deg with sand.params (limit > +6, < 60)\n", a, b
   exit !(a >= 30 && a <= 45 && b >= a + 6 && b < 60) }' || status=1
 # a sand file's bond softening (s_gf) reaches triaxial.in's bond_coeff too
-"$lmp" -in "$decks/calibration/triaxial.in" -var data cube.data -var params "$decks/calibration/sand.params" -var s_gf 1000 \
+"$lmp" -in "$decks/calibration/triaxial.in" -var decks "$decks" -var data cube.data -var params "$decks/calibration/sand.params" -var s_gf 1000 \
   -var pconf 50e3 -var nramp 200 -var nconf 100 -var strain_max 1e-5 -var rate 0.02 -var out gf.csv -screen none -log log_gf ||
   { echo "FAIL: triaxial.in with s_gf"; tail -n 3 log_gf; status=1; }
 grep -q '^bond_coeff .* soften 1000$' log_gf && echo "s_gf 1000 -> $(grep '^bond_coeff' log_gf | tail -n 1)" ||

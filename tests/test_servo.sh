@@ -16,7 +16,7 @@ cd "$work"
   -var faces flat -var out cube.data -screen none -log log_pack
 grep -q 'spheres touch' log_pack || { echo "FAIL: pack.in did not seat the faces"; tail -5 log_pack; exit 1; }
 grep 'spheres touch' log_pack | grep -v '^print\|^ *"' | tail -n 1
-"$lmp" -in "$decks/calibration/triaxial.in" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" \
+"$lmp" -in "$decks/calibration/triaxial.in" -var decks "$decks" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" \
   -var pconf 1e6 -var breakable no -var nramp 10000 -var nconf 2000 -var strain_max 0.001 -var rate 0.02 \
   -screen none -log log_tri
 res=$(grep '^RESULT' log_tri | tail -n 1)
@@ -28,7 +28,7 @@ awk -v d="$dev" 'BEGIN { printf "after the ramp: worst wall stress off the targe
 awk -v d="$lat" 'BEGIN { printf "during loading: worst lateral wall off the target by %.3g (limit 0.02)\n", d; exit !(d >= 0 && d < 0.02) }' || status=1
 # secant moduli: triaxial q / strain at the last sample (1e-3, elastic) and
 # uniaxial stress / strain at 2e-4 strain (before any bond breaks)
-"$lmp" -in "$decks/calibration/uniaxial.in" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" \
+"$lmp" -in "$decks/calibration/uniaxial.in" -var decks "$decks" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" \
   -var image no -var rate 0.02 -var nmax 20000 -screen none -log log_uni
 Eu=$(awk 'NR > 1 && $1 <= 2e-4 { e = $1; s = $2 } END { printf "%.6g", s / e }' uniaxial.csv)
 awk -v Eu="$Eu" 'NR > 1 { e = $1; q = $3 } END { E = q / e;
@@ -41,9 +41,13 @@ refuse() {  # refuse <expected message> <lmp arguments...>
   grep -q -- "$msg" log_refuse out_refuse && echo "refused: $msg" || { echo "FAIL: no '$msg' for: $*"; tail -3 log_refuse; status=1; }
 }
 refuse "ERROR: triaxial.in: pconf = 0 must be > 0 (use uniaxial.in without confinement)" \
-  -in "$decks/calibration/triaxial.in" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" -var pconf 0
+  -in "$decks/calibration/triaxial.in" -var decks "$decks" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" -var pconf 0
 refuse "ERROR: uniaxial.in: mode = shear (must be compression or tension)" \
-  -in "$decks/calibration/uniaxial.in" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" -var mode shear -var image no
+  -in "$decks/calibration/uniaxial.in" -var decks "$decks" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" -var mode shear -var image no
+refuse "ERROR: uniaxial.in: /nowhere/common/keywords.in: no such file (set -var decks to the decks folder)" \
+  -in "$decks/calibration/uniaxial.in" -var decks /nowhere -var data cube.data -var params "$decks/calibration/concrete_calibrated.params"
+refuse "ERROR: triaxial.in: params = missing.params: no such file" \
+  -in "$decks/calibration/triaxial.in" -var decks "$decks" -var data cube.data -var params missing.params
 refuse "ERROR: pack.in: faces = wavy (must be cut or flat)" \
   -in "$decks/prep/pack.in" -var lx 0.05 -var ly 0.05 -var lz 0.05 -var ncompact 100 -var nrelax 100 -var faces wavy -var out x.data
 refuse "ERROR: pack.in: faces flat needs shape box, not cylinder" \

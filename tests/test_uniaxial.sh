@@ -14,7 +14,7 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 "$lmp" -in "$decks/prep/pack.in" -var lx 0.07 -var ly 0.07 -var lz 0.07 -var ncompact 6000 -var nrelax 2000 \
   -var out cube.data -screen none -log log_pack
-"$lmp" -in "$decks/calibration/uniaxial.in" -var data cube.data \
+"$lmp" -in "$decks/calibration/uniaxial.in" -var decks "$decks" -var data cube.data \
   -var params "$decks/calibration/concrete_calibrated.params" -var rate 0.02 -var dstrain 1e-6 -screen none -log log_uni
 grep '^RESULT' log_uni
 status=0
@@ -44,7 +44,7 @@ while read -r key val; do
 done < "$ref"
 # uniaxial tension of the same specimen (-var mode tension): a positive peak,
 # and fc/ft inside the range concretes and bonded DEM specimens show (3-15)
-"$lmp" -in "$decks/calibration/uniaxial.in" -var data cube.data -var mode tension -var out tension.csv \
+"$lmp" -in "$decks/calibration/uniaxial.in" -var decks "$decks" -var data cube.data -var mode tension -var out tension.csv \
   -var params "$decks/calibration/concrete_calibrated.params" -var rate 0.02 -var dstrain 1e-6 -var image no \
   -screen none -log log_ten
 ft=$(grep '^RESULT' log_ten | tail -n 1 | sed 's/.*max_stress_Pa=\([-0-9.e+]*\).*/\1/')
@@ -52,7 +52,7 @@ awk -v ft="$ft" -v fc="$peak_Pa" 'BEGIN { printf "tension: ft %.4g Pa, fc/ft %.3
      exit !(ft > 0 && fc / ft > 3 && fc / ft < 15) }' || status=1
 # rolling friction of unbonded pairs (-var c_mur): passed on to pair_coeff,
 # and the modulus, set by the intact bonds, unchanged within 1%
-"$lmp" -in "$decks/calibration/uniaxial.in" -var data cube.data -var c_mur 0.3 -var out rolling.csv \
+"$lmp" -in "$decks/calibration/uniaxial.in" -var decks "$decks" -var data cube.data -var c_mur 0.3 -var out rolling.csv \
   -var params "$decks/calibration/concrete_calibrated.params" -var rate 0.02 -var dstrain 1e-6 -var image no \
   -screen none -log log_roll
 grep -q '^pair_coeff .* rolling 0.3$' log_roll || { echo "FAIL: c_mur not passed to pair_coeff"; status=1; }

@@ -30,6 +30,11 @@ std::string absolute(const std::string &p)
   std::free(r);
   return s;
 }
+std::string dir_of(const std::string &p)
+{
+  const auto k = p.rfind('/');
+  return k == std::string::npos ? "." : (k == 0 ? "/" : p.substr(0, k));
+}
 std::string self_dir()
 {
   char buf[4096];
@@ -51,7 +56,7 @@ int main(int argc, char **argv)
 {
   CLI::App app{"dem-calibrate: run virtual uniaxial tests, adjusting the macro E and the strengths (ft, fc\n"
                "scaled together) of a parameters file until the simulated E and fc are within --tol of the targets."};
-  std::string data, params, deck, lmp, work = "calibration", out = "calibrated.params", history, plot;
+  std::string data, params, deck, decks, lmp, work = "calibration", out = "calibrated.params", history, plot;
 #ifdef RUNWAYDEM_SOURCE_DIR
   params = RUNWAYDEM_SOURCE_DIR "/decks/calibration/concrete.params";
   deck = RUNWAYDEM_SOURCE_DIR "/decks/calibration/uniaxial.in";
@@ -66,6 +71,7 @@ int main(int argc, char **argv)
       ->check(CLI::ExistingFile);
   app.add_option("--params", params, "starting parameters file (variable c_E/c_ft/c_fc ...)")->capture_default_str();
   app.add_option("--deck", deck, "uniaxial compression deck")->capture_default_str();
+  app.add_option("--decks", decks, "decks folder with common/keywords.in (deck variable decks; default: the folder above the deck's)");
   app.add_option("--lmp", lmp, "LAMMPS executable with the runwaydem styles")->capture_default_str();
   app.add_option("--np", np, "MPI ranks per test (mpirun -np N when > 1)")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--target-E", t.E, "target Young's modulus [Pa]")->check(CLI::PositiveNumber)->capture_default_str();
@@ -85,6 +91,9 @@ int main(int argc, char **argv)
     if (params.empty()) throw InputError("--params is required (no source tree default)");
     if (deck.empty()) throw InputError("--deck is required (no source tree default)");
     if (!file_exists(deck)) throw InputError("--deck " + deck + ": no such file");
+    if (decks.empty()) decks = dir_of(dir_of(absolute(deck)));
+    if (!file_exists(decks + "/common/keywords.in"))
+      throw InputError("--decks " + decks + ": no common/keywords.in there (give the runwaydem decks folder)");
     ParamsFile base = ParamsFile::read(params);
     const double E0 = base.get("c_E"), ft0 = base.get("c_ft"), fc0 = base.get("c_fc");
     if (history.empty()) history = work + "/history.csv";
@@ -111,7 +120,8 @@ int main(int argc, char **argv)
                             adata, std::string("-var"), std::string("params"), dir + "/input.params",
                             std::string("-var"), std::string("out"), dir + "/uniaxial.csv", std::string("-var"),
                             std::string("image"), std::string("no"), std::string("-var"), std::string("rate"),
-                            fmt(rate), std::string("-var"), std::string("dstrain"), fmt(dstrain)})
+                            fmt(rate), std::string("-var"), std::string("dstrain"), fmt(dstrain),
+                            std::string("-var"), std::string("decks"), absolute(decks)})
         cmd.push_back(a);
       const auto t0 = std::chrono::steady_clock::now();
       const int rc = run_process(cmd, dir + "/stdout.txt");

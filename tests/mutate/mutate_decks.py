@@ -43,7 +43,8 @@ def decks(pack):
                    ['decks/runway/runway.in', 'decks/common/target.in', 'decks/common/shot.in'], tiny),
         'uniaxial': ('decks/calibration/uniaxial.in', ['decks/calibration/uniaxial.in'],
                      ['-var', 'data', 'CUBE', '-var', 'params', 'DECKS/calibration/concrete_calibrated.params',
-                      '-var', 'nmax', '2000', '-var', 'image', 'no', '-var', 'rate', '0.05']),
+                      '-var', 'nmax', '2000', '-var', 'image', 'no', '-var', 'rate', '0.05',
+                      '-var', 'decks', 'DECKS']),
     }
 
 def mutate(lines, rng):
