@@ -5,6 +5,13 @@
    Bond I-J when  r_IJ - (R_I + R_J) <= g * d_IJ,  d_IJ = R_I + R_J
    (the mean diameter of the pair), so the criterion scales with the
    particle sizes of a graded packing; `create_bonds many` only knows r_IJ.
+
+   unlock yes: afterwards every sphere of the groups shrinks by half the
+   largest overlap delta_IJ = R_I + R_J - r_IJ it has with another sphere
+   of the groups (by all of it against a sphere outside them), so that no
+   pair overlaps: R_I' + R_J' <= R_I + R_J - delta_IJ = r_IJ. The overlaps
+   are the compaction's (soft packing springs); left in place, each would
+   push with the contact law's stiffness the moment its bond breaks.
 ------------------------------------------------------------------------- */
 
 #include "create_bonds_gap.h"
@@ -25,6 +32,7 @@
 #include <cstring>
 #include <map>
 #include <string>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -66,7 +74,7 @@ void CreateBondsGap::command(int narg, char **arg)
   if (gapfrac < 0.0 || gapfrac > 1.0)
     error->all(FLERR, "create_bonds/gap: gap fraction {} must be in [0, 1]", gapfrac);
 
-  int specialflag = 1;
+  int specialflag = 1, unlockflag = 0;
   // (itype <= jtype) -> bond type; local, so an ERROR below frees it (LAMMPS
   // does not delete a command object whose command() threw)
   std::map<std::pair<int, int>, int> typemap;
@@ -86,6 +94,10 @@ void CreateBondsGap::command(int narg, char **arg)
       if (it > jt) std::swap(it, jt);
       typemap[{it, jt}] = bt;
       iarg += 4;
+    } else if (strcmp(arg[iarg], "unlock") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "create_bonds/gap: unlock needs yes or no");
+      unlockflag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "special") == 0) {
       if (iarg + 2 > narg) error->all(FLERR, "create_bonds/gap: special needs yes or no");
       specialflag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
@@ -218,6 +230,7 @@ void CreateBondsGap::command(int narg, char **arg)
       }
     }
   }
+  if (unlockflag) unlock(list);
   comm->cutghostuser = cutghost_saved;
   neighbor->init();
 
@@ -249,4 +262,81 @@ void CreateBondsGap::command(int narg, char **arg)
     Special special(lmp);
     special.build();
   }
+}
+
+/* ----------------------------------------------------------------------
+   unlock: shrink each sphere of the groups so that no pair overlaps.
+   The full list gives every owned sphere all its neighbours (owned and
+   ghost), so each rank computes its own spheres' largest overlap from the
+   radii before any is changed; the ghosts get the new radii at the next
+   setup (comm->borders). Masses are kept: the bulk density stays, the
+   sphere density rises by (R / R')^3.
+------------------------------------------------------------------------- */
+
+void CreateBondsGap::unlock(NeighList *list)
+{
+  const int groupbits = group1bit | group2bit;
+  tagint *tag = atom->tag;
+  int *mask = atom->mask;
+  double **x = atom->x;
+  double *radius = atom->radius;
+  const int nlocal = atom->nlocal;
+
+  std::vector<double> shrink(nlocal, 0.0);
+  double maxrel = 0.0;    // largest overlap / (R_I + R_J)
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (!(mask[i] & groupbits)) continue;
+    int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (tag[i] == tag[j]) continue;
+      double delx, dely, delz;    // as in the bonding loop: the same for I-J and J-I
+      if (tag[i] < tag[j]) {
+        delx = x[i][0] - x[j][0];
+        dely = x[i][1] - x[j][1];
+        delz = x[i][2] - x[j][2];
+      } else {
+        delx = x[j][0] - x[i][0];
+        dely = x[j][1] - x[i][1];
+        delz = x[j][2] - x[i][2];
+      }
+      const double dsum = radius[i] + radius[j];
+      const double delta = dsum - sqrt(delx * delx + dely * dely + delz * delz);
+      if (delta <= 0.0) continue;
+      maxrel = MAX(maxrel, delta / dsum);
+      // both shrink (both in the groups): half each; else i takes all of it
+      const double need = (mask[j] & groupbits) ? 0.5 * delta : delta;
+      shrink[i] = MAX(shrink[i], need);
+    }
+  }
+
+  double vol_before = 0.0, vol_after = 0.0, maxshrink = 0.0;
+  bigint nshrunk = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbits)) continue;
+    const double r = radius[i];
+    if (shrink[i] >= r)
+      error->one(FLERR, "create_bonds/gap unlock: atom {} would shrink by {} of its radius {} (overlaps this deep are not a packing)",
+                 tag[i], shrink[i], r);
+    vol_before += r * r * r;
+    if (shrink[i] > 0.0) {
+      radius[i] = r - shrink[i];
+      nshrunk++;
+      maxshrink = MAX(maxshrink, shrink[i] / r);
+    }
+    vol_after += radius[i] * radius[i] * radius[i];
+  }
+  double vsum[2] = {vol_before, vol_after}, vall[2];
+  MPI_Allreduce(vsum, vall, 2, MPI_DOUBLE, MPI_SUM, world);
+  double mx[2] = {maxrel, maxshrink}, mxall[2];
+  MPI_Allreduce(mx, mxall, 2, MPI_DOUBLE, MPI_MAX, world);
+  bigint nall;
+  MPI_Allreduce(&nshrunk, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "create_bonds/gap: unlock: {} spheres shrunk (largest overlap {:.4g} of the pair's "
+                   "R_I + R_J, largest shrink {:.4g} of a radius), solid volume of the groups {:+.4g}%\n",
+                   nall, mxall[0], mxall[1], vall[0] > 0.0 ? 100.0 * (vall[1] / vall[0] - 1.0) : 0.0);
 }

@@ -27,6 +27,7 @@ class CreateBondsGap : public Command {
  private:
   int group1bit, group2bit, btype;
   double gapfrac;
+  void unlock(class NeighList *);
 };
 
 }    // namespace LAMMPS_NS

@@ -457,6 +457,7 @@ TEST_F(BondMohrTest, BadInput)
   TEST_FAILURE("expected group1 group2 btype gap", command("create_bonds/gap all all 1"));
   TEST_FAILURE("map needs itype jtype btype", command("create_bonds/gap all all 1 0.01 map 1 1"));
   TEST_FAILURE("special needs yes or no", command("create_bonds/gap all all 1 0.01 special"));
+  TEST_FAILURE("unlock needs yes or no", command("create_bonds/gap all all 1 0.01 unlock"));
   TEST_FAILURE("beta_t = -1 < 0", command("bond_coeff 1 micro 1 1 1 1 0.1 damp 0 -1"));
   TEST_FAILURE("damp needs two values \\(beta_n beta_t\\)", command("bond_coeff 1 micro 1 1 1 1 0.1 damp 0"));
   TEST_FAILURE("Numeric index 5 is out of bounds", command("bond_coeff 5 micro 1 1 1 1 0.1"));
@@ -537,6 +538,44 @@ TEST_F(BondMohrTest, GapBondingScalesWithDiameterAndMapsInterfaceTypes)
   // the first pair is already bonded and is not bonded twice
   command("create_bonds/gap all all 1 0.15 map 1 2 2");
   EXPECT_EQ(lmp->atom->nbonds, 2);
+}
+
+TEST_F(BondMohrTest, GapUnlockRemovesEveryOverlap)
+{
+  // spheres 1-2-3 of diameter 10 mm along x, overlapping by 0.1 mm (1-2) and 0.3 mm (2-3),
+  // sphere 4 (outside the group) overlapping sphere 1 by 0.05 mm along y; unlock shrinks
+  // each group sphere by half its largest overlap with a group sphere, by all of it
+  // against a sphere outside the group: 1 by max(0.05, 0.05) mm, 2 and 3 by 0.15 mm
+  commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off", "comm_modify vel yes",
+            "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1",
+            "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 4",
+            "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.0099 0 0",
+            "create_atoms 1 single 0.0196 0 0", "create_atoms 1 single 0 0.00995 0",
+            "set type 1 diameter 0.01", "set type 1 density 2380", "group row id 1 2 3",
+            "special_bonds lj 0 1 1 coul 1 1 1", "pair_style mohr/contact", "pair_coeff * * micro 1e8 1e7 0.1",
+            "bond_style bpm/mohr", "bond_coeff * micro 1e8 1e7 1e-6 100 0.1"});
+  const double m1 = lmp->atom->rmass[local(1)];
+  command("create_bonds/gap row row 1 0.05 unlock yes");
+  EXPECT_EQ(lmp->atom->nbonds, 2);    // the bonds are those of the radii before the shrink
+  EXPECT_NEAR(lmp->atom->radius[local(1)], 0.005 - 0.00005, 1e-12);
+  EXPECT_NEAR(lmp->atom->radius[local(2)], 0.005 - 0.00015, 1e-12);
+  EXPECT_NEAR(lmp->atom->radius[local(3)], 0.005 - 0.00015, 1e-12);
+  EXPECT_NEAR(lmp->atom->radius[local(4)], 0.005, 1e-15);    // outside the groups: unchanged
+  EXPECT_DOUBLE_EQ(lmp->atom->rmass[local(1)], m1);          // masses kept
+  // no pair overlaps any more: with the bonds broken no contact would push
+  auto gap = [&](int a, int b) {
+    double **x = lmp->atom->x;
+    const int i = local(a), j = local(b);
+    const double r = std::sqrt(std::pow(x[i][0] - x[j][0], 2) + std::pow(x[i][1] - x[j][1], 2));
+    return r - lmp->atom->radius[i] - lmp->atom->radius[j];
+  };
+  EXPECT_GE(gap(1, 2), -1e-12);
+  EXPECT_GE(gap(2, 3), -1e-12);
+  EXPECT_GE(gap(1, 4), -1e-12);
+  EXPECT_NEAR(gap(2, 3), 0.0, 1e-12);    // the deepest overlap is closed exactly
+  // without the keyword nothing shrinks
+  command("create_bonds/gap all all 1 0.05");
+  EXPECT_NEAR(lmp->atom->radius[local(4)], 0.005, 1e-15);
 }
 
 TEST_F(BondMohrTest, ComputeBrokenBadInput)
