@@ -113,6 +113,7 @@ expect_error "dtfac = 0.7 must lie in \(0, 0.5\]" -var dtfac 0.7
 expect_error "gravity = -9.8 m/s\^2 must not be negative" -var gravity -9.8
 expect_error "nsettle = 0 with gravity = 9.80665 m/s\^2" -var nsettle 0
 expect_error "sand parameters /nonexistent.params: no such file" -var sand /nonexistent.params
+expect_error "unlock = maybe: use yes or no" -var unlock maybe
 # a slab thicker than the target the packing holds
 expect_error "is [0-9.]+ m deep, not hc \+ hs = 0.7 m" -var hc 0.3 -var pack "$work/packs/runway_w0.25_hc0.06_hs0.4_d0.02-0.03.data"
 # the parameters file's c_muc reaches pair_coeff mohr/contact's friction keyword

@@ -48,6 +48,51 @@ refuse "ERROR: uniaxial.in: /nowhere/common/keywords.in: no such file (set -var 
   -in "$decks/calibration/uniaxial.in" -var decks /nowhere -var data cube.data -var params "$decks/calibration/concrete_calibrated.params"
 refuse "ERROR: triaxial.in: params = missing.params: no such file" \
   -in "$decks/calibration/triaxial.in" -var decks "$decks" -var data cube.data -var params missing.params
+refuse "ERROR: uniaxial.in: unlock = maybe: use yes or no" \
+  -in "$decks/calibration/uniaxial.in" -var decks "$decks" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" -var unlock maybe
+# -var unlock yes reaches create_bonds/gap: it shrinks the spheres (the cube's
+# overlaps from pack.in) and the data's overlaps are gone; no (default): untouched
+for u in yes no; do
+  "$lmp" -in "$decks/calibration/uniaxial.in" -var decks "$decks" -var data cube.data \
+    -var params "$decks/calibration/concrete_calibrated.params" -var unlock $u -var image no -var nmax 10 \
+    -var out unlock_$u.csv -screen none -log log_unlock_$u || { echo "FAIL: uniaxial.in -var unlock $u"; status=1; }
+done
+line=$(grep '^create_bonds/gap: unlock:' log_unlock_yes || true)
+echo "unlock yes: $line"
+echo "$line" | awk '{ for (i = 1; i <= NF; i++) if ($i == "volume") v = $(i + 4) + 0; n = $3 + 0; exit !(n > 100 && v < 0) }' ||
+  { echo "FAIL: unlock yes did not shrink the cube's spheres"; status=1; }
+if grep -q '^create_bonds/gap: unlock:' log_unlock_no; then echo "FAIL: unlock no shrank spheres"; status=1; fi
+# the locked-in pressure: with the bonds made and removed again, the contact
+# law's pressure (pair virial) of the cube's overlaps; unlock yes leaves none
+# (the pairs it closes exactly keep a round-off overlap: below 1e-12 of it),
+# on 1 and on 2 ranks (the overlaps of ghost pairs count)
+cat > locked.in <<'DECK'
+units           si
+atom_style      bpm/sphere
+boundary        m m m
+newton          on off
+special_bonds   lj 0 1 1 coul 1 1 1
+read_data       cube.data extra/bond/per/atom 32 extra/special/per/atom 80
+comm_modify     vel yes cutoff 0.03
+pair_style      mohr/contact
+pair_coeff      * * macro 7.2e10 0.15 0.5
+bond_style      bpm/mohr
+bond_coeff      * macro 7.2e10 0.15 3e7 2.3e8 0.5
+create_bonds/gap all all 1 0.05 unlock ${unlock}
+delete_bonds    all bond 1 remove special
+thermo_style    custom step press
+run             0 post no
+print           "LOCKED press=$(press)"
+DECK
+for np in 1 2; do
+  for u in no yes; do
+    mpirun -np $np "$lmp" -in locked.in -var unlock $u -screen none -log log_locked_${np}_$u ||
+      { echo "FAIL: locked.in unlock $u on $np rank(s)"; status=1; }
+  done
+  pno=$(grep '^LOCKED' log_locked_${np}_no | sed 's/.*press=//') pyes=$(grep '^LOCKED' log_locked_${np}_yes | sed 's/.*press=//')
+  echo "locked-in pressure of the cube's overlaps on $np rank(s): unlock no $pno Pa, unlock yes $pyes Pa"
+  awk -v a="$pno" -v b="$pyes" 'BEGIN { exit !(a > 1e5 && b < 1e-12 * a) }' || { echo "FAIL: unlock did not remove the overlaps' pressure"; status=1; }
+done
 refuse "ERROR: pack.in: faces = wavy (must be cut or flat)" \
   -in "$decks/prep/pack.in" -var lx 0.05 -var ly 0.05 -var lz 0.05 -var ncompact 100 -var nrelax 100 -var faces wavy -var out x.data
 refuse "ERROR: pack.in: faces flat needs shape box, not cylinder" \

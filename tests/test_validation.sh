@@ -15,7 +15,10 @@ concrete=(-var decks "$decks" -var radius 0.16 -var depth 0.8 -var dmin 0.02 -va
           -var packdir "$work/packs" -var ncompact 4000 -var nrelax 1000)
 # the sand column on a lattice packing (shuffle 0): on a shuffled 6 cm column
 # (six spheres across) the rim still carries 1.17 of the weight after the
-# settling's 45,000 steps (not at rest yet; doc/validation.md, session 9)
+# settling's 45,000 steps: the column creeps upwards (mean 0.24 mm/s) as the
+# bonds that gravity breaks release the packing's overlaps, and the rim
+# carries the settling damping's drag on that creep too (doc/validation.md,
+# session 10)
 sand=(-var decks "$decks" -var width 0.06 -var depth 0.35 -var dmin 0.006 -var dmax 0.01 -var v0 200
       -var packdir "$work/packs" -var ncompact 4000 -var nrelax 1000 -var gravity 9.80665 -var shuffle 0)
 for deck in concrete sand; do
@@ -84,10 +87,11 @@ echo "quarter: $naxis axis spheres free to cross a plane, $(field "$res_q" symme
 awk -v c="$(field "$res_q" symmetry_axis_crossed)" -v n="$naxis" 'BEGIN { exit !(c != "" && c <= n) }' ||
   { echo "FAIL: quarter: more axis spheres crossed than were free to"; status=1; }
 awk -v d="$(field "$res_q" dop_m)" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: quarter DOP $(field "$res_q" dop_m)"; status=1; }
-# plane spheres: final x (y) = initial x (y) and vx (vy) = 0 (final.dump: id type x y z vx vy vz ...)
+# plane spheres: final x (y) = initial x (y) and vx (vy) = 0 (final.dump: id type x y z vx vy vz diameter ...;
+# the deck's radius, which create_bonds/gap unlock made smaller than the data file's)
 awk -v cx="$cx" -v cy="$cy" 'FNR == NR { if ($0 ~ /^Atoms/) a = 1; else if (a && NF >= 8) { x[$1] = $6; y[$1] = $7; r[$1] = $4 / 2; n++ } else if (a && NF == 0 && n > 0) a = 0; next }
   /^ITEM: ATOMS/ {b = 1; next}
-  b { id = $1; dx = x[id] - cx; dy = y[id] - cy; ri = r[id]
+  b { id = $1; dx = x[id] - cx; dy = y[id] - cy; ri = $9 / 2
       if (dx < ri && (dy >= ri || dx <= dy)) { nx++; if ((x[id] - $3)^2 > 1e-12 || $6 != 0) bad++ }
       if (dy < ri && (dx >= ri || dy < dx)) { ny++; if ((y[id] - $4)^2 > 1e-12 || $7 != 0) bad++ } }
   END { printf "quarter: %d spheres on x = cx, %d on y = cy, %d moved normal to their plane\n", nx, ny, bad; exit !(nx > 10 && ny > 10 && bad == 0) }' \
