@@ -41,6 +41,17 @@ static inline int sbmask(int j)
   return j >> SBBITS & 3;
 }
 
+// centre distance of I and J, computed in the same order (lower tag first)
+// on every rank, so that a pair split across ranks gets the same answer
+static double pair_distance(double **x, const tagint *tag, int i, int j)
+{
+  const int a = tag[i] < tag[j] ? i : j, b = a == i ? j : i;
+  const double delx = x[a][0] - x[b][0];
+  const double dely = x[a][1] - x[b][1];
+  const double delz = x[a][2] - x[b][2];
+  return sqrt(delx * delx + dely * dely + delz * delz);
+}
+
 /* ---------------------------------------------------------------------- */
 
 CreateBondsGap::CreateBondsGap(LAMMPS *lmp) :
@@ -197,18 +208,7 @@ void CreateBondsGap::command(int narg, char **arg)
           ((mask[i] & group2bit) && (mask[j] & group1bit));
       if (!ok) continue;
 
-      // distance computed identically for I-J and J-I
-      double delx, dely, delz;
-      if (tag[i] < tag[j]) {
-        delx = x[i][0] - x[j][0];
-        dely = x[i][1] - x[j][1];
-        delz = x[i][2] - x[j][2];
-      } else {
-        delx = x[j][0] - x[i][0];
-        dely = x[j][1] - x[i][1];
-        delz = x[j][2] - x[i][2];
-      }
-      const double r = sqrt(delx * delx + dely * dely + delz * delz);
+      const double r = pair_distance(x, tag, i, j);
       const double dmean = radius[i] + radius[j];
       if (r - dmean > gapfrac * dmean) continue;
 
@@ -292,18 +292,8 @@ void CreateBondsGap::unlock(NeighList *list)
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (tag[i] == tag[j]) continue;
-      double delx, dely, delz;    // as in the bonding loop: the same for I-J and J-I
-      if (tag[i] < tag[j]) {
-        delx = x[i][0] - x[j][0];
-        dely = x[i][1] - x[j][1];
-        delz = x[i][2] - x[j][2];
-      } else {
-        delx = x[j][0] - x[i][0];
-        dely = x[j][1] - x[i][1];
-        delz = x[j][2] - x[i][2];
-      }
       const double dsum = radius[i] + radius[j];
-      const double delta = dsum - sqrt(delx * delx + dely * dely + delz * delz);
+      const double delta = dsum - pair_distance(x, tag, i, j);
       if (delta <= 0.0) continue;
       maxrel = MAX(maxrel, delta / dsum);
       // both shrink (both in the groups): half each; else i takes all of it
