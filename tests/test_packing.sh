@@ -58,6 +58,19 @@ for sh in 0 2000; do
   fi
 done
 
+# (2c) release N: the cube relaxed through its free faces leaves no overlap
+# (the compaction's left a pressure of about 0.3 MPa in the packing springs)
+"$lmp" -in "$deck" -var lx 0.07 -var ly 0.07 -var lz 0.07 -var ncompact 6000 -var nrelax 2000 -var release 4000 \
+  -var out released.data -screen none -log log_rel
+rel=$(grep '^pack: released for' log_rel | tail -n 1)
+echo "$rel"
+echo "$rel" | awk '{ p0 = $(NF - 3) + 0; p1 = $(NF - 1) + 0; exit !(p0 > 1e4 && p1 < 1e-6 * p0) }' ||
+  { echo "FAIL: release did not relax the packing's pressure"; status=1; }
+read -r ovl_mean ovl_max < <(awk -v h=0.0121 -f "$here/overlap.awk" released.data | awk '{print $(NF - 2), $NF}')
+read -r ovl0_mean ovl0_max < <(awk -v h=0.0121 -f "$here/overlap.awk" cube_1.data | awk '{print $(NF - 2), $NF}')
+echo "overlap / (R_I + R_J): largest $ovl0_max compacted, $ovl_max released"
+awk -v a="$ovl0_max" -v b="$ovl_max" 'BEGIN { exit !(a > 1e-4 && b < 1e-9) }' || { echo "FAIL: release left overlaps"; status=1; }
+
 # (3) graded packing (and on 2 ranks: the same spheres)
 for np in 1 2; do
   out=graded.data; [ $np = 1 ] || out=graded_2.data
@@ -104,6 +117,8 @@ refuse "a graded packing needs contact hertz" -var core 0.03 -var coarse 2 -var 
 refuse "shuffle = -5: give the steps of flight" -var shuffle -5
 refuse "shuffle = 2000: the flight would mix the zones of a graded packing" -var core 0.03 -var coarse 2 -var shuffle 2000
 refuse "shape = sphere: use box, cylinder or quarter" -var shape sphere
+refuse "release = -1: give the steps of relaxation" -var release -1
+refuse "release = 100: a quarter cylinder cannot be released" -var release 100 -var shape quarter -var radius 0.1
 refuse "a quarter cylinder of radius 0.12 m does not fit the 0.1 x 0.1 m box" -var shape quarter -var radius 0.12
 refuse "a quarter cylinder cannot be graded \(core = 0.03 m\)" -var shape quarter -var radius 0.1 -var core 0.03 -var coarse 2
 exit $status
