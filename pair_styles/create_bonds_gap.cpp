@@ -308,7 +308,9 @@ void CreateBondsGap::unlock(NeighList *list)
     if (!(mask[i] & groupbits)) continue;
     const double r = radius[i];
     if (shrink[i] >= r)
-      error->one(FLERR, "create_bonds/gap unlock: atom {} would shrink by {} of its radius {} (overlaps this deep are not a packing)",
+      error->one(FLERR,
+                 "create_bonds/gap unlock: atom {} would shrink by {} m, its whole radius {} m (overlaps this deep "
+                 "are not a packing)",
                  tag[i], shrink[i], r);
     vol_before += r * r * r;
     if (shrink[i] > 0.0) {

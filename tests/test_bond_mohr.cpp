@@ -576,6 +576,11 @@ TEST_F(BondMohrTest, GapUnlockRemovesEveryOverlap)
   // without the keyword nothing shrinks
   command("create_bonds/gap all all 1 0.05");
   EXPECT_NEAR(lmp->atom->radius[local(4)], 0.005, 1e-15);
+  // a sphere on top of another is not a packing: refused, not shrunk to nothing
+  command("create_atoms 1 single 0.05 0.05 0.05");
+  command("create_atoms 1 single 0.05 0.05 0.05");
+  command("set atom 5*6 diameter 0.01");
+  TEST_FAILURE("atom 5 would shrink by 0.005 m, its whole radius 0.005 m", command("create_bonds/gap all all 1 0.05 unlock yes"));
 }
 
 TEST_F(BondMohrTest, ComputeBrokenBadInput)
