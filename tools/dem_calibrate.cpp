@@ -41,8 +41,7 @@ std::string self_dir()
   const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
   if (n <= 0) return ".";
   buf[n] = '\0';
-  std::string s(buf);
-  return s.substr(0, s.rfind('/'));
+  return dir_of(buf);
 }
 std::string fmt(double v)
 {
