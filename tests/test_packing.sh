@@ -45,7 +45,7 @@ echo "cube: $(field log_1 natoms) spheres on 1 and 2 ranks"
 # after 2,000 steps of free flight they do not (0.74-1.01)
 here=$(cd "$(dirname "$0")" && pwd)
 for sh in 0 2000; do
-  "$lmp" -in "$deck" -var lx 0.1 -var ly 0.1 -var lz 0.1 -var ncompact 6000 -var nrelax 2000 -var shuffle $sh \
+  "$lmp" -in "$deck" -var lx 0.1 -var ly 0.1 -var lz 0.1 -var ncompact 6000 -var nrelax 2000 -var shuffle $sh -var release 0 \
     -var out "shuf_$sh.data" -screen none -log "log_shuf_$sh"
   p=$(field "log_shuf_$sh" porosity)
   read -r lx ly lz < <(awk -v lo=0.01 -v hi=0.09 -v w=0.0015 -f "$here/layering.awk" "shuf_$sh.data" | awk '{print $2, $4, $6}')
@@ -58,17 +58,25 @@ for sh in 0 2000; do
   fi
 done
 
-# (2c) release N: the cube relaxed through its free faces leaves no overlap
-# (the compaction's left a pressure of about 0.3 MPa in the packing springs)
-"$lmp" -in "$deck" -var lx 0.07 -var ly 0.07 -var lz 0.07 -var ncompact 6000 -var nrelax 2000 -var release 4000 \
-  -var out released.data -screen none -log log_rel
-rel=$(grep '^pack: released for' log_rel | tail -n 1)
-echo "$rel"
-echo "$rel" | awk '{ p0 = $(NF - 3) + 0; p1 = $(NF - 1) + 0; exit !(p0 > 1e4 && p1 < 1e-6 * p0) }' ||
-  { echo "FAIL: release did not relax the packing's pressure"; status=1; }
-read -r ovl_mean ovl_max < <(awk -v h=0.0121 -f "$here/overlap.awk" released.data | awk '{print $(NF - 2), $NF}')
-read -r ovl0_mean ovl0_max < <(awk -v h=0.0121 -f "$here/overlap.awk" cube_1.data | awk '{print $(NF - 2), $NF}')
-echo "overlap / (R_I + R_J): largest $ovl0_max compacted, $ovl_max released"
+# (2c) release (default -1: 8000 steps): the cubes above were relaxed
+# through their free faces and leave no overlap; release 0 (the packings
+# before session 11) keeps the compaction's (a pressure of about 0.3 MPa in
+# the packing springs); release N runs N steps
+for np in 1 2; do
+  rel=$(grep '^pack: released for' "log_$np" | tail -n 1)
+  echo "np $np: $rel"
+  echo "$rel" | awk '{ p0 = $(NF - 3) + 0; p1 = $(NF - 1) + 0; exit !($4 == 8000 && p0 > 1e4 && p1 < 1e-6 * p0) }' ||
+    { echo "FAIL: np $np: the default release (8000 steps) did not relax the packing's pressure"; status=1; }
+done
+"$lmp" -in "$deck" -var lx 0.07 -var ly 0.07 -var lz 0.07 -var ncompact 6000 -var nrelax 2000 -var release 0 \
+  -var out locked.data -screen none -log log_locked
+! grep -q '^pack: released' log_locked || { echo "FAIL: release 0 released the packing"; status=1; }
+"$lmp" -in "$deck" -var lx 0.07 -var ly 0.07 -var lz 0.07 -var ncompact 6000 -var nrelax 2000 -var release 3000 \
+  -var out rel3000.data -screen none -log log_rel3000
+grep -q '^pack: released for 3000 steps' log_rel3000 || { echo "FAIL: release 3000 did not run 3000 steps"; status=1; }
+read -r ovl_mean ovl_max < <(awk -v h=0.0121 -f "$here/overlap.awk" cube_1.data | awk '{print $(NF - 2), $NF}')
+read -r ovl0_mean ovl0_max < <(awk -v h=0.0121 -f "$here/overlap.awk" locked.data | awk '{print $(NF - 2), $NF}')
+echo "overlap / (R_I + R_J): largest $ovl0_max with release 0, $ovl_max released (default)"
 awk -v a="$ovl0_max" -v b="$ovl_max" 'BEGIN { exit !(a > 1e-4 && b < 1e-9) }' || { echo "FAIL: release left overlaps"; status=1; }
 
 # (3) graded packing (and on 2 ranks: the same spheres)
@@ -117,7 +125,7 @@ refuse "a graded packing needs contact hertz" -var core 0.03 -var coarse 2 -var 
 refuse "shuffle = -5: give the steps of flight" -var shuffle -5
 refuse "shuffle = 2000: the flight would mix the zones of a graded packing" -var core 0.03 -var coarse 2 -var shuffle 2000
 refuse "shape = sphere: use box, cylinder or quarter" -var shape sphere
-refuse "release = -1: give the steps of relaxation" -var release -1
+refuse "release = -5: give the steps of relaxation \\(>= 0\\) or -1" -var release -5
 refuse "release = 100: a quarter cylinder cannot be released" -var release 100 -var shape quarter -var radius 0.1
 refuse "a quarter cylinder of radius 0.12 m does not fit the 0.1 x 0.1 m box" -var shape quarter -var radius 0.12
 refuse "a quarter cylinder cannot be graded \(core = 0.03 m\)" -var shape quarter -var radius 0.1 -var core 0.03 -var coarse 2

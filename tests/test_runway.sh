@@ -51,7 +51,7 @@ done
 # decks/prep/cut.in: the tiny packing without its bottom 0.2 m keeps exactly
 # the spheres above (counted here from the data file: atom-ID molecule type
 # diameter density x y z), and the deck runs on it
-orig=$work/packs/runway_w0.25_hc0.06_hs0.4_d0.02-0.03.data
+orig=$work/packs/runway_w0.25_hc0.06_hs0.4_d0.02-0.03_rel.data
 "$lmp" -in "$decks/prep/cut.in" -var in "$orig" -var cut 0.2 -var out "$work/cut.data" -screen none -log cut.log ||
   { echo "FAIL: cut.in failed"; tail -n 3 cut.log; status=1; }
 kept=$(awk '/^Atoms/ {on = 1; next} on && NF == 0 && n > 0 {exit} on && NF >= 8 {n++; z[n] = $8} END {
@@ -115,7 +115,7 @@ expect_error "nsettle = 0 with gravity = 9.80665 m/s\^2" -var nsettle 0
 expect_error "sand parameters /nonexistent.params: no such file" -var sand /nonexistent.params
 expect_error "unlock = maybe: use yes or no" -var unlock maybe
 # a slab thicker than the target the packing holds
-expect_error "is [0-9.]+ m deep, not hc \+ hs = 0.7 m" -var hc 0.3 -var pack "$work/packs/runway_w0.25_hc0.06_hs0.4_d0.02-0.03.data"
+expect_error "is [0-9.]+ m deep, not hc \+ hs = 0.7 m" -var hc 0.3 -var pack "$work/packs/runway_w0.25_hc0.06_hs0.4_d0.02-0.03_rel.data"
 # the parameters file's c_muc reaches pair_coeff mohr/contact's friction keyword
 { cat "$decks/calibration/concrete_calibrated.params"; echo "variable c_muc index -0.2"; } > muc.params
 expect_error "pair_coeff mohr/contact: sliding friction mu_c = -0.2 must be >= 0" -var concrete "$work/muc.params"

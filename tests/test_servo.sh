@@ -16,6 +16,8 @@ cd "$work"
   -var faces flat -var out cube.data -screen none -log log_pack
 grep -q 'spheres touch' log_pack || { echo "FAIL: pack.in did not seat the faces"; tail -5 log_pack; exit 1; }
 grep 'spheres touch' log_pack | grep -v '^print\|^ *"' | tail -n 1
+# release -1 (the default) is none for flat faces (the seating presses them again)
+! grep -q '^pack: released' log_pack || { echo "FAIL: pack.in released a flat-faced packing (release -1)"; exit 1; }
 "$lmp" -in "$decks/calibration/triaxial.in" -var decks "$decks" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" \
   -var pconf 1e6 -var breakable no -var nramp 10000 -var nconf 2000 -var strain_max 0.001 -var rate 0.02 \
   -screen none -log log_tri
