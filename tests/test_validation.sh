@@ -40,6 +40,13 @@ for deck in concrete sand; do
   awk -v d="$dop" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: $deck: DOP $dop"; status=1; }
   [ "$bottomed" = 0 ] || { echo "FAIL: $deck: the shot reached the bottom"; status=1; }
 done
+# the packings' names: released (the default) ends _rel, release 0 has no tag
+# (the unreleased packings made before session 11 keep their names)
+for f in concrete_r0.16_h0.8_d0.02-0.03_rel.data sand_w0.06_h0.35_d0.006-0.01.data; do
+  [ -s "$work/packs/$f" ] || { echo "FAIL: no packing $f (packs: $(ls "$work/packs" | tr '\n' ' '))"; status=1; }
+done
+grep -q '^pack: released for 8000 steps' concrete/log.lammps || { echo "FAIL: the concrete packing was not released by default"; status=1; }
+! grep -q '^pack: released' sand/log.lammps || { echo "FAIL: release 0 released the sand packing"; status=1; }
 # the tiny sand shot settles under gravity (-var gravity): the held rim
 # carries the weight and the bonds broken by settling have their own dump
 support=$(grep '^RESULT validation' sand/log.lammps | tr ' ' '\n' | awk -F= '$1 == "settle_support" {print $2}')
