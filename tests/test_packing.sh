@@ -79,11 +79,12 @@ read -r ovl0_mean ovl0_max < <(awk -v h=0.0121 -f "$here/overlap.awk" locked.dat
 echo "overlap / (R_I + R_J): largest $ovl0_max with release 0, $ovl_max released (default)"
 awk -v a="$ovl0_max" -v b="$ovl_max" 'BEGIN { exit !(a > 1e-4 && b < 1e-9) }' || { echo "FAIL: release left overlaps"; status=1; }
 
-# (3) graded packing (and on 2 ranks: the same spheres)
+# (3) graded packing (and on 2 ranks: the same spheres); release 0: the zones
+# are what is checked (a released graded target: test_validation.sh)
 for np in 1 2; do
   out=graded.data; [ $np = 1 ] || out=graded_2.data
   mpirun -np $np "$lmp" -in "$deck" -var lx 0.2 -var ly 0.2 -var lz 0.15 -var dmin 0.006 -var dmax 0.012 -var core 0.05 \
-    -var coarse 2 -var zgrade 0.07 -var ncompact 4000 -var nrelax 1500 -var out $out -var hist hist_g$np.txt \
+    -var coarse 2 -var zgrade 0.07 -var ncompact 4000 -var nrelax 1500 -var release 0 -var out $out -var hist hist_g$np.txt \
     -screen none -log log_g$np
 done
 cp log_g1 log_g
