@@ -74,6 +74,9 @@ done
 "$lmp" -in "$deck" -var lx 0.07 -var ly 0.07 -var lz 0.07 -var ncompact 6000 -var nrelax 2000 -var release 3000 \
   -var out rel3000.data -screen none -log log_rel3000
 grep -q '^pack: released for 3000 steps' log_rel3000 || { echo "FAIL: release 3000 did not run 3000 steps"; status=1; }
+for f in log_1:8000 log_locked:0 log_rel3000:3000; do
+  [ "$(field "${f%%:*}" release_steps)" = "${f#*:}" ] || { echo "FAIL: ${f%%:*}: RESULT pack release_steps $(field "${f%%:*}" release_steps), not ${f#*:}"; status=1; }
+done
 read -r ovl_mean ovl_max < <(awk -v h=0.0121 -f "$here/overlap.awk" cube_1.data | awk '{print $(NF - 2), $NF}')
 read -r ovl0_mean ovl0_max < <(awk -v h=0.0121 -f "$here/overlap.awk" locked.data | awk '{print $(NF - 2), $NF}')
 echo "overlap / (R_I + R_J): largest $ovl0_max with release 0, $ovl_max released (default)"
