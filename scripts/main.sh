@@ -2,7 +2,8 @@
 # README command 1: install, build, and run the main job end to end: the quick
 # runway example (decks/runway/runway.in at its default quick resolution:
 # 13 kg BETAR-like ogive at 200 m/s on a 30 cm slab over 60 cm of sand,
-# ~32,000 spheres, settled under gravity, about 3 minutes on 2 cores), then
+# ~32,000 spheres, settled under gravity, about 5 minutes on 2 cores with
+# its packing, 3.5 without: README), then
 # the collector (data set row + deceleration plot).
 set -euo pipefail
 cd "$(dirname "$0")/.."
