@@ -23,6 +23,7 @@ concrete=(-var decks "$decks" -var radius 0.16 -var depth 0.8 -var dmin 0.02 -va
 # it compact only slowly (the rim carries 0.38 of the weight after the 45,000
 # steps with nrelax 1000, 0.57 with nrelax 4000; doc/validation.md, session
 # 11); test_runway.sh settles the released default
+full_pack="$work/packs/concrete_r0.16_h0.8_d0.02-0.03_rel.data"    # the tiny concrete target's packing (released)
 sand=(-var decks "$decks" -var width 0.06 -var depth 0.35 -var dmin 0.006 -var dmax 0.01 -var v0 200
       -var packdir "$work/packs" -var ncompact 4000 -var nrelax 1000 -var gravity 9.80665 -var shuffle 0 -var release 0)
 for deck in concrete sand; do
@@ -42,8 +43,8 @@ for deck in concrete sand; do
 done
 # the packings' names: released (the default) ends _rel, release 0 has no tag
 # (the unreleased packings made before session 11 keep their names)
-for f in concrete_r0.16_h0.8_d0.02-0.03_rel.data sand_w0.06_h0.35_d0.006-0.01.data; do
-  [ -s "$work/packs/$f" ] || { echo "FAIL: no packing $f (packs: $(ls "$work/packs" | tr '\n' ' '))"; status=1; }
+for f in "$full_pack" "$work/packs/sand_w0.06_h0.35_d0.006-0.01.data"; do
+  [ -s "$f" ] || { echo "FAIL: no packing $f (packs: $(ls "$work/packs" | tr '\n' ' '))"; status=1; }
 done
 grep -q '^pack: released for 8000 steps' concrete/log.lammps || { echo "FAIL: the concrete packing was not released by default"; status=1; }
 ! grep -q '^pack: released' sand/log.lammps || { echo "FAIL: release 0 released the sand packing"; status=1; }
@@ -77,7 +78,6 @@ awk -v d="$dop_g" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: graded DOP $dop
 # touching a symmetry plane (those touching both: the nearer) end where they
 # started normal to it, with zero normal velocity, and none crossed a plane; (2) a quarter packing made by
 # pack.in (shape quarter): every centre inside the quarter disc
-full_pack="$work/packs/concrete_r0.16_h0.8_d0.02-0.03_rel.data"
 mkdir -p quarter quarter2
 (cd quarter && "$lmp" -in "$decks/validation/concrete.in" -var symmetry quarter -var pack "$full_pack" "${concrete[@]}" \
    -screen none -log log.lammps) || { echo "FAIL: concrete.in -var symmetry quarter failed"; tail -n 5 quarter/log.lammps; status=1; }
@@ -166,7 +166,7 @@ expect_error sand "core = 0.03 m needs coarse > 1 \(coarse = 1" -var core 0.03
 expect_error sand "core = 0.02 m is narrower than a calibre plus two elements \(0.0345 m\)" -var core 0.02 -var coarse 2
 expect_error sand "core = 0.04 m leaves less than two coarse elements to the half-width 0.05 m" -var core 0.04 -var coarse 2
 expect_error concrete "has largest spheres of 0.0[23][0-9]* m, not coarse x dmax = 0.06 m" -var radius 0.5 -var core 0.2 -var coarse 2 \
-  -var pack "$work/packs/concrete_r0.16_h0.8_d0.02-0.03_rel.data" "${concrete[@]}"
+  -var pack "$full_pack" "${concrete[@]}"
 expect_error concrete "symmetry = half: use none or quarter" -var symmetry half
 expect_error concrete "quadrant = 5: use 1, 2, 3 or 4" -var symmetry quarter -var quadrant 5 -var pack "$full_pack" "${concrete[@]}"
 expect_error concrete "quadrant = 2 needs symmetry quarter and a whole-cylinder packing" -var quadrant 2 -var pack "$full_pack" "${concrete[@]}"
