@@ -24,7 +24,7 @@ concrete=(-var decks "$decks" -var radius 0.16 -var depth 0.8 -var dmin 0.02 -va
 # steps with nrelax 1000, 0.57 with nrelax 4000; doc/validation.md, session
 # 11); test_runway.sh settles the released default
 full_pack="$work/packs/concrete_r0.16_h0.8_d0.02-0.03_rel.data"    # the tiny concrete target's packing (released)
-sand=(-var decks "$decks" -var width 0.06 -var depth 0.35 -var dmin 0.006 -var dmax 0.01 -var v0 200
+sand=(-var decks "$decks" -var width 0.06 -var depth 0.35 -var core -1 -var dmin 0.006 -var dmax 0.01 -var v0 200
       -var packdir "$work/packs" -var ncompact 4000 -var nrelax 1000 -var gravity 9.80665 -var shuffle 0 -var release 0)
 for deck in concrete sand; do
   if [ $deck = concrete ]; then args=("${concrete[@]}"); else args=("${sand[@]}"); fi
@@ -162,9 +162,12 @@ expect_error concrete "core = 0.2 m needs coarse > 1 \(coarse = 1" -var core 0.2
 expect_error concrete "coarse = 3 needs a fine core" -var coarse 3
 expect_error concrete "core = 0.1 m is narrower than a calibre plus two elements \(0.1362 m\)" -var core 0.1 -var coarse 2
 expect_error concrete "core = 0.25 m leaves less than two coarse elements to the radius 0.30 m" -var core 0.25 -var coarse 3
-expect_error sand "core = 0.03 m needs coarse > 1 \(coarse = 1" -var core 0.03
+expect_error sand "core = 0.03 m needs coarse > 1 \(coarse = 1" -var core 0.03 -var coarse 1
+expect_error sand "coarse = 3 needs a fine core" -var core -1 -var coarse 3
+expect_error sand "coarse = 3 needs a fine core" -var res paper -var coarse 3    # paper: uniform d 2-4 mm
+expect_error sand "core = 0.05 m leaves less than two coarse elements to the half-width 0.05 m" -var width 0.1    # the graded default
 expect_error sand "core = 0.02 m is narrower than a calibre plus two elements \(0.0345 m\)" -var core 0.02 -var coarse 2
-expect_error sand "core = 0.04 m leaves less than two coarse elements to the half-width 0.05 m" -var core 0.04 -var coarse 2
+expect_error sand "core = 0.04 m leaves less than two coarse elements to the half-width 0.05 m" -var core 0.04 -var coarse 2 -var width 0.1
 expect_error concrete "has largest spheres of 0.0[23][0-9]* m, not coarse x dmax = 0.06 m" -var radius 0.5 -var core 0.2 -var coarse 2 \
   -var pack "$full_pack" "${concrete[@]}"
 expect_error concrete "symmetry = half: use none or quarter" -var symmetry half
