@@ -52,6 +52,16 @@ MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int 
       if (!(c.rolling >= 0.0) || !std::isfinite(c.rolling))
         error->all(FLERR, "Illegal {}: rolling friction mu_r = {} must be >= 0", cmd, c.rolling);
       iarg += 2;
+    } else if (allow_friction && strcmp(arg[iarg], "crush") == 0) {
+      if (iarg + 3 > narg) error->all(FLERR, "Illegal {}: crush needs two values (sigma_c lock)", cmd);
+      c.crush = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      c.lock = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(c.crush > 0.0) || !std::isfinite(c.crush))
+        error->all(FLERR, "Illegal {}: crush strength sigma_c = {} must be > 0", cmd, c.crush);
+      if (!(c.lock > 0.0 && c.lock <= 1.0))
+        error->all(FLERR, "Illegal {}: crush lock = {} must lie in (0, 1] (a fraction of the smaller radius)",
+                   cmd, c.lock);
+      iarg += 3;
     } else if (allow_rate && strcmp(arg[iarg], "rate") == 0) {
       if (iarg + 3 > narg) error->all(FLERR, "Illegal {}: rate needs two values (tau gmax)", cmd);
       c.tau = utils::numeric(FLERR, arg[iarg + 1], false, lmp);

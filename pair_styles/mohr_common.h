@@ -22,13 +22,15 @@ struct CoeffArgs {
   double beta_n = 0.0, beta_t = 0.0;
   double friction = -1.0;    // `friction mu_c` (pair only); < 0: not given
   double rolling = 0.0;      // `rolling mu_r` (pair only): rolling friction coefficient; 0: none
+  double crush = 0.0;        // `crush sigma_c lock` (pair only): crushing strength; 0: elastic contact
+  double lock = 0.0;         // largest plastic overlap, a fraction of the smaller radius
   double tau = 0.0;          // `rate tau gmax` (bond only): overstress time [s]; 0: off
   double gmax = 0.0;         // largest overstress ratio; 0: no cap
   double gf = 0.0;           // `soften Gf` (bond only): fracture energy [J/m^2]; 0: brittle
 };
 
 // Parse arg[0] = micro|macro, arg[1..nvalues], then optional `damp bn bt`,
-// where allow_friction is true `friction mu_c` and `rolling mu_r`, where allow_rate is true
+// where allow_friction is true `friction mu_c`, `rolling mu_r` and `crush sigma_c lock`, where allow_rate is true
 // `rate tau gmax` and `soften Gf` (the bond-only failure keywords).
 // `cmd` names the command in error messages (e.g. "bond_coeff bpm/mohr").
 CoeffArgs parse_coeff(LAMMPS *lmp, const char *cmd, int nvalues, int narg, char **arg,

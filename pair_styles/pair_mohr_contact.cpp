@@ -15,6 +15,15 @@
                 R* = R_i R_j / (R_i + R_j), I* = I_i I_j / (I_i + I_j):
                 the cap stops the relative rolling in one step rather than
                 reverse it (no chatter at rest)
+     crushing   optional elastic-perfectly plastic normal law (grain
+                crushing, doc/pair_mohr_contact.md): with the plastic
+                overlap delta_p kept in the contact history,
+                  Fn = Kn max(0, delta - delta_p),  Fn <= F_c,
+                  delta_p = min(delta - F_c / Kn, lock min(R_i, R_j)) when
+                  Kn (delta - delta_p) would exceed F_c,
+                F_c = sigma_c d^2 (macro, d = R_i + R_j, the d^2 scaling of
+                Eq. 10) or sigma_c in N (micro); once delta_p reaches the
+                lock the crushed pair is elastic again (no passing through)
 ------------------------------------------------------------------------- */
 
 #include "pair_mohr_contact.h"
@@ -47,8 +56,14 @@ static constexpr double INERTIA = 0.4;    // solid sphere: I = 0.4 m R^2
 
 PairMohrContact::PairMohrContact(LAMMPS *lmp) :
     PairGranHookeHistory(lmp), pmode(nullptr), pkn(nullptr), pks(nullptr), pmup(nullptr),
-    pE(nullptr), pnu(nullptr), pmu(nullptr), pbn(nullptr), pbt(nullptr), pmur(nullptr)
+    pE(nullptr), pnu(nullptr), pmu(nullptr), pbn(nullptr), pbt(nullptr), pmur(nullptr),
+    pcrush(nullptr), plock(nullptr)
 {
+  // contact history: the shear spring (3) and the plastic overlap delta_p (1);
+  // on a transfer to the partner the shear changes sign, delta_p does not
+  size_history = NHISTORY;
+  nondefault_history_transfer = 1;
+
   // the base class' global law is unused; keep its members defined
   kn = kt = gamman = gammat = xmu = 0.0;
   dampflag = 0;
@@ -101,12 +116,15 @@ void PairMohrContact::allocate_coeffs()
   memory->create(pbn, np1, np1, "pair:pbn");
   memory->create(pbt, np1, np1, "pair:pbt");
   memory->create(pmur, np1, np1, "pair:pmur");
+  memory->create(pcrush, np1, np1, "pair:pcrush");
+  memory->create(plock, np1, np1, "pair:plock");
   for (int i = 0; i < np1; i++)
     for (int j = 0; j < np1; j++) {
       pmode[i][j] = MICRO;
       pkn[i][j] = pks[i][j] = pmup[i][j] = 0.0;
       pE[i][j] = pnu[i][j] = pmu[i][j] = 0.0;
       pbn[i][j] = pbt[i][j] = pmur[i][j] = 0.0;
+      pcrush[i][j] = plock[i][j] = 0.0;
     }
 }
 
@@ -122,6 +140,8 @@ void PairMohrContact::destroy_coeffs()
   memory->destroy(pbn);
   memory->destroy(pbt);
   memory->destroy(pmur);
+  memory->destroy(pcrush);
+  memory->destroy(plock);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -175,11 +195,11 @@ void PairMohrContact::compute(int eflag, int vflag)
       const double rsq = delx * delx + dely * dely + delz * delz;
       const double radj = radius[j];
       const double radsum = radi + radj;
-      double *shear = &allshear[3 * jj];
+      double *shear = &allshear[NHISTORY * jj];
 
       if (rsq >= radsum * radsum) {
         touch[jj] = 0;
-        shear[0] = shear[1] = shear[2] = 0.0;
+        shear[0] = shear[1] = shear[2] = shear[3] = 0.0;
         continue;
       }
 
@@ -196,7 +216,24 @@ void PairMohrContact::compute(int eflag, int vflag)
       const double rinv = 1.0 / r;
       const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
       const double overlap = radsum - r;    // = -Xn > 0
-      const double fn_mag = kn_c * overlap;   // = -Fn, compressive magnitude
+      double fn_mag = kn_c * overlap;         // = -Fn, compressive magnitude
+      double delastic = overlap;              // the spring's part of the overlap
+
+      // crushing (header comment): elastic-perfectly plastic up to the lock
+      const double crush = pcrush[itype][jtype];
+      if (crush > 0.0) {
+        const double fcrush = (pmode[itype][jtype] == MACRO) ? crush * radsum * radsum : crush;
+        double dplastic = shear[3];
+        if (kn_c * (overlap - dplastic) > fcrush) {
+          const double dlock = plock[itype][jtype] * MIN(radi, radj);
+          if (dplastic < dlock) {
+            dplastic = MIN(overlap - fcrush / kn_c, dlock);
+            if (shearupdate) shear[3] = dplastic;
+          }
+        }
+        delastic = MAX(0.0, overlap - dplastic);
+        fn_mag = kn_c * delastic;
+      }
 
       // relative velocity at the contact point
       const double nv[3] = {nx, ny, nz};
@@ -289,7 +326,7 @@ void PairMohrContact::compute(int eflag, int vflag)
       }
 
       if (evflag) {
-        const double evdwl = 0.5 * kn_c * overlap * overlap + 0.5 * ks_c * smag * smag;
+        const double evdwl = 0.5 * kn_c * delastic * delastic + 0.5 * ks_c * smag * smag;
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
       }
     }
@@ -307,10 +344,11 @@ void PairMohrContact::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I J micro Kn Ks mu_p [damp beta_n beta_t] [friction mu_c] [rolling mu_r]
-   pair_coeff I J macro E nu mu    [damp beta_n beta_t] [friction mu_c] [rolling mu_r]
+   pair_coeff I J micro Kn Ks mu_p [damp beta_n beta_t] [friction mu_c] [rolling mu_r] [crush F_c lock]
+   pair_coeff I J macro E nu mu    [damp beta_n beta_t] [friction mu_c] [rolling mu_r] [crush sigma_c lock]
    friction: the sliding friction of Eq. (6) set directly instead of mu_p
-   (micro value or Eq. (11) of mu); rolling: the rolling friction coefficient
+   (micro value or Eq. (11) of mu); rolling: the rolling friction coefficient;
+   crush: the crushing force [N] (micro) or strength [Pa] (macro) and the lock
 ------------------------------------------------------------------------- */
 
 void PairMohrContact::coeff(int narg, char **arg)
@@ -366,6 +404,8 @@ void PairMohrContact::coeff(int narg, char **arg)
         pbn[a][b] = bn;
         pbt[a][b] = bt;
         pmur[a][b] = c.rolling;
+        pcrush[a][b] = c.crush;
+        plock[a][b] = c.lock;
       }
       setflag[i][j] = 1;
       count++;
@@ -409,7 +449,7 @@ void PairMohrContact::write_restart(FILE *fp)
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (!setflag[i][j]) continue;
       fwrite(&pmode[i][j], sizeof(int), 1, fp);
-      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur}) fwrite(&a[i][j], sizeof(double), 1, fp);
+      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur, pcrush, plock}) fwrite(&a[i][j], sizeof(double), 1, fp);
     }
 }
 
@@ -426,7 +466,7 @@ void PairMohrContact::read_restart(FILE *fp)
       if (me == 0) utils::sfread(FLERR, &pmode[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&pmode[i][j], 1, MPI_INT, 0, world);
       pmode[j][i] = pmode[i][j];
-      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur}) {
+      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur, pcrush, plock}) {
         if (me == 0) utils::sfread(FLERR, &a[i][j], sizeof(double), 1, fp, nullptr, error);
         MPI_Bcast(&a[i][j], 1, MPI_DOUBLE, 0, world);
         a[j][i] = a[i][j];
@@ -435,7 +475,21 @@ void PairMohrContact::read_restart(FILE *fp)
 }
 
 /* ----------------------------------------------------------------------
-   normal spring force and energy of one pair (history not included)
+   history of pair i-j handed to j-i (newton off, ghost partners): the shear
+   spring changes sign with the normal, the plastic overlap does not
+------------------------------------------------------------------------- */
+
+void PairMohrContact::transfer_history(double *source, double *target, int, int)
+{
+  target[0] = -source[0];
+  target[1] = -source[1];
+  target[2] = -source[2];
+  target[3] = source[3];
+}
+
+/* ----------------------------------------------------------------------
+   normal spring force and energy of one pair (history not included: an
+   elastic contact; a crushed pair's plastic overlap is not seen here)
 ------------------------------------------------------------------------- */
 
 double PairMohrContact::single(int i, int j, int itype, int jtype, double rsq, double,
@@ -462,6 +516,8 @@ void *PairMohrContact::extract(const char *str, int &dim)
   if (strcmp(str, "ks") == 0) return (void *) pks;
   if (strcmp(str, "mu_p") == 0) return (void *) pmup;
   if (strcmp(str, "mu_r") == 0) return (void *) pmur;
+  if (strcmp(str, "crush") == 0) return (void *) pcrush;
+  if (strcmp(str, "lock") == 0) return (void *) plock;
   if (strcmp(str, "mode") == 0) return (void *) pmode;    // MohrCommon::MICRO or MACRO
   dim = 0;
   return nullptr;

@@ -35,6 +35,7 @@ class PairMohrContact : public PairGranHookeHistory {
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
+  void transfer_history(double *, double *, int, int) override;
   void *extract(const char *, int &) override;
 
  protected:
@@ -43,6 +44,10 @@ class PairMohrContact : public PairGranHookeHistory {
   double **pE, **pnu, **pmu;      // macro inputs (for restart)
   double **pbn, **pbt;            // damping ratios
   double **pmur;                  // rolling friction coefficient mu_r (0: none)
+  double **pcrush;                // crushing force [N] or strength [Pa] (MACRO); 0: elastic
+  double **plock;                 // largest plastic overlap / smaller radius
+
+  static constexpr int NHISTORY = 4;    // shear spring (3), plastic overlap
 
   void allocate_coeffs();
   void destroy_coeffs();

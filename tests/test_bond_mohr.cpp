@@ -393,6 +393,101 @@ TEST_F(BondMohrTest, RollingFrictionBringsSpinToRest)
   }
 }
 
+// pair_coeff ... crush F_c lock: two unbonded spheres of diameter D along x,
+// atom 2 displaced by hand between one-step runs (no integrator): the
+// elastic-perfectly plastic normal law of pair_mohr_contact.cpp's header,
+// F = Kn (c - delta_p) <= F_c, delta_p <= lock D/2, computed by hand
+TEST_F(BondMohrTest, CrushCapsContactForceAndKeepsPlasticOverlap)
+{
+  const double fc = 50.0, lock = 0.01;    // F_c = 50 N: Kn c reaches it at c = 3.3e-7 m
+  const double dlock = lock * D / 2;       // 5e-5 m of plastic overlap at most
+  commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off",
+            "comm_modify vel yes", "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1", "create_box 1 box",
+            "create_atoms 1 single 0 0 0", "create_atoms 1 single " + fmtd(D) + " 0 0",
+            "set type 1 diameter " + fmtd(D), "set type 1 density 2380", "pair_style mohr/contact",
+            "pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP) + " crush " + fmtd(fc) +
+                " " + fmtd(lock),
+            "group two id 2", "timestep 1e-7"});
+  auto *pc = static_cast<double **>(lmp->force->pair->extract("crush", dim));
+  auto *pl = static_cast<double **>(lmp->force->pair->extract("lock", dim));
+  ASSERT_NE(pc, nullptr);
+  ASSERT_NE(pl, nullptr);
+  EXPECT_DOUBLE_EQ(pc[1][1], fc);
+  EXPECT_DOUBLE_EQ(pl[1][1], lock);
+  double at = 0.0;    // atom 2's overlap now
+  auto overlap_to = [&](double c) {
+    command("displace_atoms two move " + fmtd(at - c) + " 0 0 units box");
+    at = c;
+    command("run 1 post no");
+  };
+  // elastic below the cap
+  const double c1 = 2e-7;
+  overlap_to(c1);
+  EXPECT_NEAR(fx(1), -KN * c1, 1e-9 * KN * c1);
+  EXPECT_NEAR(fx(2), KN * c1, 1e-9 * KN * c1);
+  // beyond it: the force stays at F_c, the excess becomes plastic
+  const double c2 = 2e-6, dp = c2 - fc / KN;
+  overlap_to(c2);
+  EXPECT_NEAR(fx(1), -fc, 1e-9 * fc);
+  // unloading is elastic from delta_p
+  const double c3 = c2 - 1e-7;
+  overlap_to(c3);
+  EXPECT_NEAR(fx(1), -KN * (c3 - dp), 1e-6 * fc);
+  // below delta_p the pair touches without force
+  overlap_to(0.5 * dp);
+  EXPECT_NEAR(fx(1), 0.0, 1e-9 * fc);
+  // reloading is elastic again, up to F_c at the old overlap
+  overlap_to(c3);
+  EXPECT_NEAR(fx(1), -KN * (c3 - dp), 1e-6 * fc) << "delta_p kept while the spheres overlap";
+  // the plastic overlap survives a restart file (fix NEIGH_HISTORY's 4th value)
+  const std::string rfile = "crush_" + std::to_string(::getpid()) + ".restart";
+  commands({"write_restart " + rfile, "clear", "read_restart " + rfile, "group two id 2"});
+  std::remove(rfile.c_str());
+  pc = static_cast<double **>(lmp->force->pair->extract("crush", dim));
+  ASSERT_NE(pc, nullptr);
+  EXPECT_DOUBLE_EQ(pc[1][1], fc);
+  command("run 1 post no");
+  EXPECT_NEAR(fx(1), -KN * (c3 - dp), 1e-6 * fc) << "after read_restart";
+  // past the lock the crushed pair is elastic again: F = Kn (c - lock R)
+  const double c5 = dlock + 10 * fc / KN;
+  overlap_to(c5);
+  EXPECT_NEAR(fx(1), -KN * (c5 - dlock), 1e-6 * KN * (c5 - dlock));
+  EXPECT_GT(std::fabs(fx(1)), 9 * fc);
+  // apart, then back: a new contact, elastic from zero
+  overlap_to(-1e-4);
+  EXPECT_NEAR(fx(1), 0.0, 1e-12);
+  overlap_to(c1);
+  EXPECT_NEAR(fx(1), -KN * c1, 1e-9 * KN * c1) << "the history is reset when the spheres part";
+  // macro: F_c = sigma_c d^2 with d = R_1 + R_2 = D
+  const double sigma = 4e5;
+  command("pair_coeff * * macro 30e9 0.15 0.5 crush " + fmtd(sigma) + " 0.5");
+  overlap_to(1e-5);
+  EXPECT_NEAR(fx(1), -sigma * D * D, 1e-9 * sigma * D * D);
+  // without crush (the default) the contact is elastic
+  command("pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP));
+  overlap_to(c2);
+  EXPECT_NEAR(fx(1), -KN * c2, 1e-9 * KN * c2);
+}
+
+// fix NEIGH_HISTORY hands the history of pair i-j to j-i (newton on, or a
+// pair whose order flips at a reneighboring) through the pair's
+// transfer_history when nondefault_history_transfer is set: the shear
+// spring changes sign with the normal, the plastic overlap must not, or the
+// partner's copy of an unloaded crushed pair would push harder
+TEST_F(BondMohrTest, CrushPlasticOverlapKeepsItsSignAcrossPartners)
+{
+  two_particles();
+  command("pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP) + " crush 50 0.5");
+  auto *pair = lmp->force->pair;
+  EXPECT_EQ(pair->nondefault_history_transfer, 1);
+  double src[4] = {1e-7, -2e-7, 3e-7, 4e-6}, dst[4] = {0, 0, 0, 0};
+  pair->transfer_history(src, dst, 1, 1);
+  EXPECT_DOUBLE_EQ(dst[0], -1e-7);
+  EXPECT_DOUBLE_EQ(dst[1], 2e-7);
+  EXPECT_DOUBLE_EQ(dst[2], -3e-7);
+  EXPECT_DOUBLE_EQ(dst[3], 4e-6) << "the plastic overlap is the pair's, not signed by its order";
+}
+
 TEST_F(BondMohrTest, MacroScalesWithBondDiameter)
 {
   // macro mode: Kn = sqrt2 E d / (4 (1 - 2 nu)) with d = R1 + R2 of the bond
@@ -439,6 +534,11 @@ TEST_F(BondMohrTest, BadInput)
   TEST_FAILURE("rolling friction mu_r = -0.1 must be >= 0", command("pair_coeff * * micro 1 1 0.1 rolling -0.1"));
   TEST_FAILURE("rolling needs one value \\(mu_r\\)", command("pair_coeff * * micro 1 1 0.1 rolling"));
   TEST_FAILURE("unknown keyword 'rolling'", command("bond_coeff 1 micro 1 1 1 1 0.1 rolling 0.1"));
+  TEST_FAILURE("crush strength sigma_c = 0 must be > 0", command("pair_coeff * * micro 1 1 0.1 crush 0 0.2"));
+  TEST_FAILURE("crush lock = 1.5 must lie in \\(0, 1\\]", command("pair_coeff * * macro 30e9 0.15 0.5 crush 1e6 1.5"));
+  TEST_FAILURE("crush lock = 0 must lie in", command("pair_coeff * * micro 1 1 0.1 crush 1e6 0"));
+  TEST_FAILURE("crush needs two values \\(sigma_c lock\\)", command("pair_coeff * * micro 1 1 0.1 crush 1e6"));
+  TEST_FAILURE("unknown keyword 'crush'", command("bond_coeff 1 micro 1 1 1 1 0.1 crush 1e6 0.2"));
   TEST_FAILURE("unknown keyword 'friction'", command("bond_coeff 1 micro 1 1 1 1 0.1 friction 0.5"));
   TEST_FAILURE("rate tau = -1 s must be >= 0", command("bond_coeff 1 micro 1 1 1 1 0.1 rate -1 0"));
   TEST_FAILURE("rate gmax = 0.5 must be > 1 \\(or 0: no cap\\)", command("bond_coeff 1 micro 1 1 1 1 0.1 rate 1e-6 0.5"));
