@@ -40,12 +40,28 @@ for np in 1 2; do
   if [ "$rows" -gt 0 ] && [ "$rows" = "$counted" ]; then echo "np $np: $rows broken bonds dumped = $counted counted"
   else echo "FAIL: np $np: $rows broken bonds dumped, $counted counted"; status=1; fi
   while read -r key val; do
-    case $key in \#*|"") continue ;; esac
+    case $key in \#*|""|nocrush_*) continue ;; esac
     got=$(echo "$result" | tr ' ' '\n' | awk -F= -v k="$key" '$1 == k {print $2}')
     [ -n "$got" ] || { echo "FAIL: RESULT has no $key"; status=1; continue; }
     awk -v g="$got" -v r="$val" -v k="$key" -v np=$np 'BEGIN { d = (g - r) / r; if (d < 0) d = -d;
         printf "np %s: %s = %s, reference %s (rel. diff %.4f, limit 0.05)\n", np, k, g, r, d; exit (d > 0.05) }' || status=1
   done < "$ref"
+done
+
+# -var s_crush 0: elastic sand contacts (no grain crushing), the reference's
+# nocrush_ keys (the model before sand.params set s_crush); the same packing
+mkdir -p nocrush
+(cd nocrush && "$lmp" -in "$decks/runway/runway.in" "${tiny[@]}" -var s_crush 0 -screen none -log log.lammps) ||
+  { echo "FAIL: the deck failed with -var s_crush 0"; tail -n 5 nocrush/log.lammps; status=1; }
+grep -q '^pair_coeff *2 2 macro .* crush' nocrush/log.lammps && { echo "FAIL: s_crush 0 still gave pair_coeff ... crush"; status=1; }
+grep -q '^pair_coeff *2 2 macro .* crush 10e6 0.2' np1/log.lammps || { echo "FAIL: sand.params did not give pair_coeff 2 2 ... crush 10e6 0.2"; status=1; }
+result=$(grep '^RESULT runway' nocrush/log.lammps | tail -n 1)
+for key in dop_m residual_velocity_m_s; do
+  got=$(echo "$result" | tr ' ' '\n' | awk -F= -v k="$key" '$1 == k {print $2}')
+  val=$(awk -v k="nocrush_$key" '$1 == k {print $2}' "$ref")
+  [ -n "$got" ] && [ -n "$val" ] || { echo "FAIL: no $key (s_crush 0) or no nocrush_$key in $ref"; status=1; continue; }
+  awk -v g="$got" -v r="$val" -v k="$key" 'BEGIN { d = (g - r) / r; if (d < 0) d = -d;
+      printf "s_crush 0: %s = %s, reference %s (rel. diff %.4f, limit 0.05)\n", k, g, r, d; exit (d > 0.05) }' || status=1
 done
 
 # decks/prep/cut.in: the tiny packing without its bottom 0.2 m keeps exactly
