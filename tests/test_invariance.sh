@@ -25,6 +25,15 @@ run 2 off np2off
 run 1 on spin -var spin 2000
 run 1 on roll -var spin 2000 -var rolling 0.3
 run 2 off roll2off -var spin 2000 -var rolling 0.3
+# grain crushing (pair_coeff ... crush 1e5 0.2: F_c = 10 N at d = 1 cm, far
+# below the contacts' forces here): with the plastic overlap in the contact
+# history (4 values that travel with migrating atoms) the same on 1 rank,
+# 2 ranks newton off and 4 ranks newton on, and different from elastic
+# contacts. (The sign of the partner's copy, transfer_history, is checked in
+# test_bond_mohr: this deck was measured not to catch a flipped sign.)
+run 1 on crush -var crush 1e5
+run 2 off crush2off -var crush 1e5
+run 4 on crush4 -var crush 1e5
 status=0
 posdiff() {  # largest coordinate difference of two position dumps (same atoms, sorted by id; 9 header lines)
   [ -s "$1" ] && [ -s "$2" ] || return 1
@@ -55,5 +64,15 @@ printf "rolling friction, 2 ranks newton off: positions max diff %.3g m (limit 1
 awk -v d="$d" 'BEGIN { exit (d > 1e-8) }' || status=1
 d=$(posdiff pos_spin.dump pos_roll.dump) || { echo "FAIL: no spin positions"; status=1; }
 printf "rolling friction vs none: positions max diff %.3g m (must exceed 1e-7 m)\n" "$d"
+awk -v d="$d" 'BEGIN { exit !(d > 1e-7) }' || status=1
+grep -q '^pair_coeff \* \* macro 30e9 0.15 0.5 rolling 0 crush 1e5 0.2' log_crush ||
+  { echo "FAIL: -var crush 1e5 did not give pair_coeff ... crush 1e5 0.2"; status=1; }
+for t in crush2off crush4; do
+  d=$(posdiff pos_crush.dump "pos_$t.dump") || { echo "FAIL: no $t positions"; status=1; }
+  printf "crushing, %s: positions max diff %.3g m (limit 1e-8 m)\n" "$t" "$d"
+  awk -v d="$d" 'BEGIN { exit (d > 1e-8) }' || status=1
+done
+d=$(posdiff pos_ref.dump pos_crush.dump) || { echo "FAIL: no crush positions"; status=1; }
+printf "crushing vs elastic contacts: positions max diff %.3g m (must exceed 1e-7 m)\n" "$d"
 awk -v d="$d" 'BEGIN { exit !(d > 1e-7) }' || status=1
 exit $status
