@@ -65,7 +65,7 @@ awk -v d="$d" 'BEGIN { exit (d > 1e-8) }' || status=1
 d=$(posdiff pos_spin.dump pos_roll.dump) || { echo "FAIL: no spin positions"; status=1; }
 printf "rolling friction vs none: positions max diff %.3g m (must exceed 1e-7 m)\n" "$d"
 awk -v d="$d" 'BEGIN { exit !(d > 1e-7) }' || status=1
-grep -q '^pair_coeff \* \* macro 30e9 0.15 0.5 rolling 0 crush 1e5 0.2' log_crush ||
+grep -q '^pair_coeff *\* \* macro 30e9 0.15 0.5 rolling 0 crush 1e5 0.2$' log_crush ||
   { echo "FAIL: -var crush 1e5 did not give pair_coeff ... crush 1e5 0.2"; status=1; }
 for t in crush2off crush4; do
   d=$(posdiff pos_crush.dump "pos_$t.dump") || { echo "FAIL: no $t positions"; status=1; }
