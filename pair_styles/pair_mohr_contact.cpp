@@ -64,6 +64,12 @@ PairMohrContact::PairMohrContact(LAMMPS *lmp) :
   size_history = NHISTORY;
   nondefault_history_transfer = 1;
 
+  // single()'s extra values (compute pair/local p1..p5): the tangential
+  // force on i (3), its magnitude, the plastic overlap
+  delete[] svector;
+  single_extra = NSINGLE;
+  svector = new double[NSINGLE];
+
   // the base class' global law is unused; keep its members defined
   kn = kt = gamman = gammat = xmu = 0.0;
   dampflag = 0;
@@ -204,36 +210,17 @@ void PairMohrContact::compute(int eflag, int vflag)
       }
 
       const int jtype = type[j];
-      double kn_c = pkn[itype][jtype], ks_c = pks[itype][jtype];
-      if (pmode[itype][jtype] == MACRO) {
-        // Eqs. (7), (8) at the contact's mean diameter d = R_i + R_j
-        kn_c *= radsum;
-        ks_c *= radsum;
-      }
+      double kn_c, ks_c;
+      contact_stiffness(itype, jtype, radsum, kn_c, ks_c);
       const double mup_c = pmup[itype][jtype];
 
       const double r = sqrt(rsq);
       const double rinv = 1.0 / r;
       const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
       const double overlap = radsum - r;    // = -Xn > 0
-      double fn_mag = kn_c * overlap;         // = -Fn, compressive magnitude
-      double delastic = overlap;              // the spring's part of the overlap
-
-      // crushing (header comment): elastic-perfectly plastic up to the lock
-      const double crush = pcrush[itype][jtype];
-      if (crush > 0.0) {
-        const double fcrush = (pmode[itype][jtype] == MACRO) ? crush * radsum * radsum : crush;
-        double dplastic = shear[3];
-        if (kn_c * (overlap - dplastic) > fcrush) {
-          const double dlock = plock[itype][jtype] * MIN(radi, radj);
-          if (dplastic < dlock) {
-            dplastic = MIN(overlap - fcrush / kn_c, dlock);
-            if (shearupdate) shear[3] = dplastic;
-          }
-        }
-        delastic = MAX(0.0, overlap - dplastic);
-        fn_mag = kn_c * delastic;
-      }
+      double delastic;                        // the spring's part of the overlap
+      // = -Fn, compressive magnitude (with crushing: header comment)
+      const double fn_mag = normal_force(itype, jtype, radi, radj, kn_c, overlap, shear, shearupdate, delastic);
 
       // relative velocity at the contact point
       const double nv[3] = {nx, ny, nz};
@@ -488,23 +475,144 @@ void PairMohrContact::transfer_history(double *source, double *target, int, int)
 }
 
 /* ----------------------------------------------------------------------
-   normal spring force and energy of one pair (history not included: an
-   elastic contact; a crushed pair's plastic overlap is not seen here)
+   Kn, Ks of a contact; in macro mode Eqs. (7), (8) at the contact's mean
+   diameter d = R_i + R_j
+------------------------------------------------------------------------- */
+
+void PairMohrContact::contact_stiffness(int itype, int jtype, double radsum, double &kn_c,
+                                        double &ks_c) const
+{
+  kn_c = pkn[itype][jtype];
+  ks_c = pks[itype][jtype];
+  if (pmode[itype][jtype] == MACRO) {
+    kn_c *= radsum;
+    ks_c *= radsum;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   |Fn| = Kn (overlap - delta_p), delta_p = 0 without crushing; with it
+   (header comment) elastic-perfectly plastic up to the lock: hist[3] holds
+   delta_p and grows (when update is set) so that |Fn| <= F_c
+------------------------------------------------------------------------- */
+
+double PairMohrContact::normal_force(int itype, int jtype, double radi, double radj, double kn_c,
+                                     double overlap, double *hist, bool update, double &delastic) const
+{
+  const double radsum = radi + radj;
+  delastic = overlap;
+  const double crush = pcrush[itype][jtype];
+  if (crush > 0.0) {
+    const double fcrush = (pmode[itype][jtype] == MACRO) ? crush * radsum * radsum : crush;
+    double dplastic = hist[3];
+    if (kn_c * (overlap - dplastic) > fcrush) {
+      const double dlock = plock[itype][jtype] * MIN(radi, radj);
+      if (dplastic < dlock) {
+        dplastic = MIN(overlap - fcrush / kn_c, dlock);
+        if (update) hist[3] = dplastic;
+      }
+    }
+    delastic = MAX(0.0, overlap - dplastic);
+  }
+  return kn_c * delastic;
+}
+
+/* ----------------------------------------------------------------------
+   the contact history of pair i-j, oriented as seen from i, copied into
+   out[NHISTORY]: looked up in i's neighbor list of this pair, else in j's
+   (owned j) and handed over by transfer_history; nullptr when the pair has
+   none (a new contact). The neighbor entries carry special bits.
+------------------------------------------------------------------------- */
+
+double *PairMohrContact::find_history(int i, int j, double *out)
+{
+  if (!list || !fix_history) return nullptr;
+  const int nlocal = atom->nlocal;
+  for (int pass = 0; pass < 2; pass++) {
+    const int a = pass ? j : i, b = pass ? i : j;
+    if (a >= nlocal) continue;    // only owned atoms' lists are kept
+    const int jnum = list->numneigh[a];
+    const int *jlist = list->firstneigh[a];
+    double *hist = fix_history->firstvalue[a];
+    for (int jj = 0; jj < jnum; jj++) {
+      if ((jlist[jj] & NEIGHMASK) != b) continue;
+      double *src = &hist[NHISTORY * jj];
+      if (pass == 0)
+        for (int k = 0; k < NHISTORY; k++) out[k] = src[k];
+      else
+        transfer_history(src, out, j, i);
+      return out;
+    }
+  }
+  return nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   one pair's force and energy as compute() has them at the last step: the
+   normal force with the plastic overlap of the contact history (crushing)
+   and the normal damping, fforce * del = the normal force on i; the energy
+   0.5 Kn (delta - delta_p)^2 + 0.5 Ks |Xs|^2 tallied by compute(); svector
+   (NSINGLE): the tangential force on i from the shear spring and damping
+   (x, y, z), its magnitude, delta_p
 ------------------------------------------------------------------------- */
 
 double PairMohrContact::single(int i, int j, int itype, int jtype, double rsq, double,
                                double factor_lj, double &fforce)
 {
   fforce = 0.0;
+  for (int k = 0; k < NSINGLE; k++) svector[k] = 0.0;
   if (factor_lj == 0.0) return 0.0;
-  const double radsum = atom->radius[i] + atom->radius[j];
+  const double radi = atom->radius[i], radj = atom->radius[j];
+  const double radsum = radi + radj;
   if (rsq >= radsum * radsum) return 0.0;
-  double kn_c = pkn[itype][jtype];
-  if (pmode[itype][jtype] == MACRO) kn_c *= radsum;
+
+  double kn_c, ks_c;
+  contact_stiffness(itype, jtype, radsum, kn_c, ks_c);
+  double hist[NHISTORY] = {0.0, 0.0, 0.0, 0.0};
+  find_history(i, j, hist);
+
+  double **x = atom->x;
+  const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1], delz = x[i][2] - x[j][2];
   const double r = sqrt(rsq);
+  const double nv[3] = {delx / r, dely / r, delz / r};
   const double overlap = radsum - r;
-  fforce = kn_c * overlap / r;
-  return 0.5 * kn_c * overlap * overlap;
+  double delastic;
+  const double fn_mag = normal_force(itype, jtype, radi, radj, kn_c, overlap, hist, false, delastic);
+
+  // the spring as compute() left it (already within Eq. 6's limit), the
+  // same limit applied again in case the normal force has dropped since
+  double ft[3] = {-ks_c * hist[0], -ks_c * hist[1], -ks_c * hist[2]};
+  const double smag = sqrt(hist[0] * hist[0] + hist[1] * hist[1] + hist[2] * hist[2]);
+  const double fslim = pmup[itype][jtype] * fn_mag;
+  if (ks_c * smag > fslim) {
+    const double scale = fslim / (ks_c * smag);
+    for (double &c : ft) c *= scale;
+  }
+
+  double fnorm = fn_mag;
+  const double bn = pbn[itype][jtype], bt = pbt[itype][jtype];
+  if (bn > 0.0 || bt > 0.0) {
+    const double a1 = radi - 0.5 * overlap, a2 = radj - 0.5 * overlap;
+    double vt[3];
+    const double vn =
+        MohrCommon::tangential_velocity(atom->v[i], atom->v[j], atom->omega[i], atom->omega[j], a1, a2, nv, vt);
+    double mi = atom->rmass[i], mj = atom->rmass[j];
+    double meff = mi * mj / (mi + mj);
+    if (atom->mask[i] & freeze_group_bit) meff = mj;
+    if (atom->mask[j] & freeze_group_bit) meff = mi;
+    fnorm = MAX(0.0, fnorm - 2.0 * bn * sqrt(kn_c * meff) * vn);
+    const double gt = 2.0 * bt * sqrt(ks_c * meff);
+    for (int k = 0; k < 3; k++) ft[k] -= gt * vt[k];
+  }
+
+  fforce = fnorm / r;
+  svector[0] = ft[0];
+  svector[1] = ft[1];
+  svector[2] = ft[2];
+  svector[3] = sqrt(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2]);
+  svector[4] = hist[3];
+  const double smag_c = MIN(smag, (ks_c > 0.0) ? fslim / ks_c : 0.0);
+  return 0.5 * kn_c * delastic * delastic + 0.5 * ks_c * smag_c * smag_c;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -48,6 +48,15 @@ class PairMohrContact : public PairGranHookeHistory {
   double **plock;                 // largest plastic overlap / smaller radius
 
   static constexpr int NHISTORY = 4;    // shear spring (3), plastic overlap
+  static constexpr int NSINGLE = 5;     // single(): Fs (3), |Fs|, delta_p
+
+  // contact stiffnesses at d = R_i + R_j (Eqs. 7, 8 in macro mode)
+  void contact_stiffness(int, int, double, double &, double &) const;
+  // normal force magnitude of the (crushing) law at Kn; hist[3] = delta_p,
+  // updated when update is set; delastic = the spring's part of the overlap
+  double normal_force(int, int, double, double, double, double, double *, bool, double &) const;
+  // the contact history of pair i-j as seen from i (nullptr: no contact)
+  double *find_history(int, int, double *);
 
   void allocate_coeffs();
   void destroy_coeffs();

@@ -469,6 +469,62 @@ TEST_F(BondMohrTest, CrushCapsContactForceAndKeepsPlasticOverlap)
   EXPECT_NEAR(fx(1), -KN * c2, 1e-9 * KN * c2);
 }
 
+// single() (compute pair/local) reads the contact history as compute()
+// does: after crushing to c2 and unloading to c3, then sliding one step in
+// y, it gives the force compute() put on atom 1 (normal fforce * del plus
+// the tangential svector[0..2]), delta_p = c2 - F_c / Kn in svector[4], the
+// pair energy 0.5 Kn (c3 - delta_p)^2 + 0.5 Ks s^2, and the same pair seen
+// from atom 2; compute pair/local reports the same numbers
+TEST_F(BondMohrTest, SingleSeesPlasticOverlapAndShearSpring)
+{
+  const double fc = 50.0, c2 = 2e-6, c3 = c2 - 1e-7, dp = c2 - fc / KN, vy = 0.01, dt = 1e-7;
+  commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off",
+            "comm_modify vel yes", "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1", "create_box 1 box",
+            "create_atoms 1 single 0 0 0", "create_atoms 1 single " + fmtd(D - c2) + " 0 0",
+            "set type 1 diameter " + fmtd(D), "set type 1 density 2380", "pair_style mohr/contact",
+            "pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP) + " crush " + fmtd(fc) + " 0.5",
+            "group two id 2", "timestep " + fmtd(dt), "thermo_style custom step epair", "run 1 post no",
+            "displace_atoms two move " + fmtd(c2 - c3) + " 0 0 units box", "fix slide two move linear 0 " + fmtd(vy) + " 0",
+            "run 1 post no"});
+  auto *pair = lmp->force->pair;
+  ASSERT_EQ(pair->single_extra, 5);
+  const int i1 = local(1), i2 = local(2);
+  double **x = lmp->atom->x;
+  const double del[3] = {x[i1][0] - x[i2][0], x[i1][1] - x[i2][1], x[i1][2] - x[i2][2]};
+  const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+  double fforce = 0.0;
+  const double e = pair->single(i1, i2, 1, 1, rsq, 1.0, 1.0, fforce);
+  const double fn = KN * (c3 - dp), s = vy * dt;    // the shear spring after one step
+  EXPECT_NEAR(fforce * std::sqrt(rsq), fn, 1e-6 * fn) << "single() takes delta_p from the history";
+  EXPECT_NEAR(pair->svector[4], dp, 1e-12 * dp);
+  const double dp1 = pair->svector[4];
+  EXPECT_NEAR(pair->svector[1], KS * s, 1e-6 * KS * s) << "the tangential force on 1 (2 slides +y)";
+  EXPECT_NEAR(pair->svector[3], KS * s, 1e-6 * KS * s);
+  EXPECT_NEAR(fforce * del[0] + pair->svector[0], fx(1), 1e-9 * fn);
+  EXPECT_NEAR(fforce * del[1] + pair->svector[1], fy(1), 1e-9 * fn);
+  EXPECT_NEAR(e, 0.5 * KN * (c3 - dp) * (c3 - dp) + 0.5 * KS * s * s, 1e-6 * e);
+  EXPECT_NEAR(e, pair->eng_vdwl, 1e-9 * e) << "the energy compute() tallied";
+  // the same pair from atom 2: its history is found through atom 1's list
+  double fforce2 = 0.0;
+  const double e2 = pair->single(i2, i1, 1, 1, rsq, 1.0, 1.0, fforce2);
+  EXPECT_DOUBLE_EQ(fforce2, fforce);
+  EXPECT_NEAR(pair->svector[1], -KS * s, 1e-6 * KS * s);
+  EXPECT_DOUBLE_EQ(pair->svector[4], dp1) << "the same history, not a copy of its own";
+  EXPECT_DOUBLE_EQ(e2, e);
+  // compute pair/local: force = fforce r, p5 = delta_p (run 0 leaves the history)
+  commands({"unfix slide", "compute pl all pair/local force p5 p2", "run 0 post no"});
+  auto *pl = lmp->modify->get_compute_by_id("pl");
+  ASSERT_NE(pl, nullptr);
+  pl->compute_local();
+  ASSERT_EQ(pl->size_local_rows, 1);
+  EXPECT_NEAR(pl->array_local[0][0], fn, 1e-6 * fn);
+  EXPECT_NEAR(pl->array_local[0][1], dp, 1e-12 * dp);
+  EXPECT_NEAR(std::fabs(pl->array_local[0][2]), KS * s, 1e-6 * KS * s);
+  // five extra values, not the ten of gran/hooke/history
+  commands({"uncompute pl", "compute bad all pair/local p6"});
+  TEST_FAILURE("does not have extra field", command("run 0 post no"));
+}
+
 // fix NEIGH_HISTORY hands the history of pair i-j to j-i (newton on, or a
 // pair whose order flips at a reneighboring) through the pair's
 // transfer_history when nondefault_history_transfer is set: the shear
