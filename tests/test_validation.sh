@@ -24,9 +24,11 @@ concrete=(-var decks "$decks" -var radius 0.16 -var depth 0.8 -var dmin 0.02 -va
 # steps with nrelax 1000, 0.57 with nrelax 4000; doc/validation.md, session
 # 11); test_runway.sh settles the released default. And with elastic grain
 # contacts (-var s_crush 0): with sand.params' grain crushing (session 14)
-# this unreleased lattice column creeps too (the rim carries 1.31 of the
-# weight after the 45,000 steps); released packings settle with it
-# (test_runway.sh: 0.90, as without)
+# this unreleased column creeps out of its locked-in pressure (1.7 MPa, 680
+# times its overburden): its top keeps rising at about 10 mm/s and the rim
+# carries 1.31 of the weight after the 45,000 steps, where the elastic
+# column rebounds at once and settles (doc/validation.md, session 15);
+# released packings settle with crushing (test_runway.sh: 0.90, as without)
 full_pack="$work/packs/concrete_r0.16_h0.8_d0.02-0.03_rel.data"    # the tiny concrete target's packing (released)
 sand=(-var decks "$decks" -var width 0.06 -var depth 0.35 -var core -1 -var dmin 0.006 -var dmax 0.01 -var v0 200
       -var packdir "$work/packs" -var ncompact 4000 -var nrelax 1000 -var gravity 9.80665 -var shuffle 0 -var release 0 -var s_crush 0)
