@@ -521,7 +521,9 @@ double PairMohrContact::normal_force(int itype, int jtype, double radi, double r
    the contact history of pair i-j, oriented as seen from i, copied into
    out[NHISTORY]: looked up in i's neighbor list of this pair, else in j's
    (owned j) and handed over by transfer_history; nullptr when the pair has
-   none (a new contact). The neighbor entries carry special bits.
+   none (a new contact). The entries are masked with NEIGHMASK: a pair of
+   special weight other than 0 or 1 carries special bits (BPM bond styles
+   require lj 0 1 1 coul 1 1 1, so with them no contact does).
 ------------------------------------------------------------------------- */
 
 double *PairMohrContact::find_history(int i, int j, double *out)
