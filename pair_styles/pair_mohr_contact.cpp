@@ -166,7 +166,6 @@ void PairMohrContact::compute(int eflag, int vflag)
   double *radius = atom->radius;
   double *rmass = atom->rmass;
   int *type = atom->type;
-  int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   double *special_lj = force->special_lj;
@@ -251,10 +250,7 @@ void PairMohrContact::compute(int eflag, int vflag)
       // optional viscous damping gamma = 2 beta sqrt(K m_eff)
       const double bn = pbn[itype][jtype], bt = pbt[itype][jtype];
       if (bn > 0.0 || bt > 0.0) {
-        double mi = rmass[i], mj = rmass[j];
-        double meff = mi * mj / (mi + mj);
-        if (mask[i] & freeze_group_bit) meff = mj;
-        if (mask[j] & freeze_group_bit) meff = mi;
+        const double meff = pair_meff(i, j);
         fnorm -= 2.0 * bn * sqrt(kn_c * meff) * vn;
         if (fnorm < 0.0) fnorm = 0.0;    // a contact never pulls
         const double gt = 2.0 * bt * sqrt(ks_c * meff);
@@ -491,6 +487,19 @@ void PairMohrContact::contact_stiffness(int itype, int jtype, double radsum, dou
 }
 
 /* ----------------------------------------------------------------------
+   effective mass of the damped pair; a frozen partner (fix freeze) counts
+   as infinitely heavy
+------------------------------------------------------------------------- */
+
+double PairMohrContact::pair_meff(int i, int j) const
+{
+  const double mi = atom->rmass[i], mj = atom->rmass[j];
+  if (atom->mask[j] & freeze_group_bit) return mi;    // j first: both frozen gives mi
+  if (atom->mask[i] & freeze_group_bit) return mj;
+  return mi * mj / (mi + mj);
+}
+
+/* ----------------------------------------------------------------------
    |Fn| = Kn (overlap - delta_p), delta_p = 0 without crushing; with it
    (header comment) elastic-perfectly plastic up to the lock: hist[3] holds
    delta_p and grows (when update is set) so that |Fn| <= F_c
@@ -598,10 +607,7 @@ double PairMohrContact::single(int i, int j, int itype, int jtype, double rsq, d
     double vt[3];
     const double vn =
         MohrCommon::tangential_velocity(atom->v[i], atom->v[j], atom->omega[i], atom->omega[j], a1, a2, nv, vt);
-    double mi = atom->rmass[i], mj = atom->rmass[j];
-    double meff = mi * mj / (mi + mj);
-    if (atom->mask[i] & freeze_group_bit) meff = mj;
-    if (atom->mask[j] & freeze_group_bit) meff = mi;
+    const double meff = pair_meff(i, j);
     fnorm = MAX(0.0, fnorm - 2.0 * bn * sqrt(kn_c * meff) * vn);
     const double gt = 2.0 * bt * sqrt(ks_c * meff);
     for (int k = 0; k < 3; k++) ft[k] -= gt * vt[k];

@@ -55,6 +55,8 @@ class PairMohrContact : public PairGranHookeHistory {
   // normal force magnitude of the (crushing) law at Kn; hist[3] = delta_p,
   // updated when update is set; delastic = the spring's part of the overlap
   double normal_force(int, int, double, double, double, double, double *, bool, double &) const;
+  // effective mass of a damped pair (fix freeze: the other's mass)
+  double pair_meff(int, int) const;
   // the contact history of pair i-j as seen from i (nullptr: no contact)
   double *find_history(int, int, double *);
 
