@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # decks/runway/runway.in on a tiny runway (0.25 m square, 6 cm slab on 0.4 m
-# of sand, 20-30 mm spheres: ~2,500 spheres; a 3 kg ogive at 100 m/s whose
-# nose comes to rest just through the slab; settled under gravity first) on
+# of sand, 20-30 mm spheres: ~2,500 spheres; a 3 kg ogive at 100 m/s that
+# perforates the slab at about 70 m/s; settled under gravity first) on
 # 1 and 2 ranks: every output file written, the weight carried by the rim,
 # every broken bond in the dumps, DOP and residual velocity (nose tip at the
 # interface) within 5% of the stored reference (tests/reference/runway.txt, produced by this deck: rerun
@@ -40,7 +40,7 @@ for np in 1 2; do
   if [ "$rows" -gt 0 ] && [ "$rows" = "$counted" ]; then echo "np $np: $rows broken bonds dumped = $counted counted"
   else echo "FAIL: np $np: $rows broken bonds dumped, $counted counted"; status=1; fi
   while read -r key val; do
-    case $key in \#*|""|nocrush_*) continue ;; esac
+    case $key in \#*|""|nocrush_*|rateoff_*) continue ;; esac
     got=$(echo "$result" | tr ' ' '\n' | awk -F= -v k="$key" '$1 == k {print $2}')
     [ -n "$got" ] || { echo "FAIL: RESULT has no $key"; status=1; continue; }
     awk -v g="$got" -v r="$val" -v k="$key" -v np=$np 'BEGIN { d = (g - r) / r; if (d < 0) d = -d;
@@ -49,20 +49,27 @@ for np in 1 2; do
 done
 
 # -var s_crush 0: elastic sand contacts (no grain crushing), the reference's
-# nocrush_ keys (the model before sand.params set s_crush); the same packing
-mkdir -p nocrush
-(cd nocrush && "$lmp" -in "$decks/runway/runway.in" "${tiny[@]}" -var s_crush 0 -screen none -log log.lammps) ||
-  { echo "FAIL: the deck failed with -var s_crush 0"; tail -n 5 nocrush/log.lammps; status=1; }
-grep -q '^pair_coeff *2 2 macro .* crush' nocrush/log.lammps && { echo "FAIL: s_crush 0 still gave pair_coeff ... crush"; status=1; }
+# nocrush_ keys; -var c_tau 0: rate-independent concrete bonds, its rateoff_
+# keys (the shot decks before concrete_calibrated.params' c_shot_tau); the
+# same packing
 grep -q '^pair_coeff *2 2 macro .* crush 10e6 0.2' np1/log.lammps || { echo "FAIL: sand.params did not give pair_coeff 2 2 ... crush 10e6 0.2"; status=1; }
-result=$(grep '^RESULT runway' nocrush/log.lammps | tail -n 1)
-for key in dop_m residual_velocity_m_s; do
-  got=$(echo "$result" | tr ' ' '\n' | awk -F= -v k="$key" '$1 == k {print $2}')
-  val=$(awk -v k="nocrush_$key" '$1 == k {print $2}' "$ref")
-  [ -n "$got" ] && [ -n "$val" ] || { echo "FAIL: no $key (s_crush 0) or no nocrush_$key in $ref"; status=1; continue; }
-  awk -v g="$got" -v r="$val" -v k="$key" 'BEGIN { d = (g - r) / r; if (d < 0) d = -d;
-      printf "s_crush 0: %s = %s, reference %s (rel. diff %.4f, limit 0.05)\n", k, g, r, d; exit (d > 0.05) }' || status=1
+grep -q '^bond_coeff *1 macro .* rate 1e-4 10$' np1/log.lammps || { echo "FAIL: concrete_calibrated.params' c_shot_tau did not give bond_coeff 1 ... rate 1e-4 10"; status=1; }
+for variant in "nocrush s_crush 0" "rateoff c_tau 0"; do
+  read -r tag var val0 <<< "$variant"
+  mkdir -p "$tag"
+  (cd "$tag" && "$lmp" -in "$decks/runway/runway.in" "${tiny[@]}" -var "$var" "$val0" -screen none -log log.lammps) ||
+    { echo "FAIL: the deck failed with -var $var $val0"; tail -n 5 "$tag/log.lammps"; status=1; continue; }
+  result=$(grep '^RESULT runway' "$tag/log.lammps" | tail -n 1)
+  for key in dop_m residual_velocity_m_s; do
+    got=$(echo "$result" | tr ' ' '\n' | awk -F= -v k="$key" '$1 == k {print $2}')
+    val=$(awk -v k="${tag}_$key" '$1 == k {print $2}' "$ref")
+    [ -n "$got" ] && [ -n "$val" ] || { echo "FAIL: no $key ($var $val0) or no ${tag}_$key in $ref"; status=1; continue; }
+    awk -v g="$got" -v r="$val" -v k="$key" -v t="$var $val0" 'BEGIN { d = (g - r) / r; if (d < 0) d = -d;
+        printf "%s: %s = %s, reference %s (rel. diff %.4f, limit 0.05)\n", t, k, g, r, d; exit (d > 0.05) }' || status=1
+  done
 done
+grep -q '^pair_coeff *2 2 macro .* crush' nocrush/log.lammps && { echo "FAIL: s_crush 0 still gave pair_coeff ... crush"; status=1; }
+grep -q '^bond_coeff *1 macro .* rate 0 10$' rateoff/log.lammps || { echo "FAIL: c_tau 0 did not reach bond_coeff 1 ... rate 0 10"; status=1; }
 
 # decks/prep/cut.in: the tiny packing without its bottom 0.2 m keeps exactly
 # the spheres above (counted here from the data file: atom-ID molecule type
