@@ -5,7 +5,8 @@
 # the stress-strain CSV and the picture; its modulus and peak (dem-stress-strain)
 # match the stored reference (tests/reference/uniaxial.txt, produced by these
 # commands) within 5%, and lie within 30% of the calibration targets
-# (E = 30 GPa, fc = 23 MPa).
+# (E = 30 GPa, fc = 23 MPa); the file's shot rate law (c_shot_tau) does not
+# reach this deck's bonds.
 #   test_uniaxial.sh <lmp> <decks-dir> <reference>
 set -euo pipefail
 lmp=$1 decks=$2 ref=$3
@@ -18,6 +19,13 @@ cd "$work"
   -var params "$decks/calibration/concrete_calibrated.params" -var rate 0.02 -var dstrain 1e-6 -screen none -log log_uni
 grep '^RESULT' log_uni
 status=0
+# the parameters file's shot rate law (c_shot_tau) is for the penetration
+# decks only: the calibration deck's concrete bonds stay rate-independent
+grep -q '^variable *c_shot_tau ' "$decks/calibration/concrete_calibrated.params" ||
+  { echo "FAIL: concrete_calibrated.params has no c_shot_tau"; status=1; }
+if grep -q '^bond_coeff .* rate ' log_uni || ! grep -q '^bond_coeff .* damp 0.1 0.1 *$' log_uni; then
+  echo "FAIL: uniaxial.in gave the calibration's bonds a rate law: $(grep '^bond_coeff' log_uni | tail -n 1)"; status=1
+else echo "calibration bonds rate-independent: $(grep '^bond_coeff' log_uni | tail -n 1)"; fi
 [ -s uniaxial.csv ] && [ -s uniaxial_final.png ] || { echo "FAIL: uniaxial.csv or the picture missing"; status=1; }
 line=$("$(dirname "$lmp")/dem-stress-strain" uniaxial.csv --plot curve.png | tail -n 1)
 echo "$line"
