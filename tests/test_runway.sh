@@ -70,6 +70,13 @@ for variant in "nocrush s_crush 0" "rateoff c_tau 0"; do
 done
 grep -q '^pair_coeff *2 2 macro .* crush' nocrush/log.lammps && { echo "FAIL: s_crush 0 still gave pair_coeff ... crush"; status=1; }
 grep -q '^bond_coeff *1 macro .* rate 0 10$' rateoff/log.lammps || { echo "FAIL: c_tau 0 did not reach bond_coeff 1 ... rate 0 10"; status=1; }
+# -var c_gf (bond softening) takes the place of the shot rate law (bond_coeff
+# refuses the two together)
+(mkdir -p soften && cd soften && "$lmp" -in "$decks/runway/runway.in" "${tiny[@]}" -var c_gf 100 -var nsettle 500 -var nmax 500 \
+   -var image no -var dumpfinal no -screen none -log log.lammps) || { echo "FAIL: the deck failed with -var c_gf 100"; tail -n 3 soften/log.lammps; status=1; }
+if grep -q '^bond_coeff *1 macro .* soften 100$' soften/log.lammps && ! grep -q '^bond_coeff *1 macro .* rate' soften/log.lammps; then
+  echo "c_gf 100: $(grep '^bond_coeff *1 macro' soften/log.lammps | tail -n 1)"
+else echo "FAIL: -var c_gf 100 gave $(grep '^bond_coeff *1 macro' soften/log.lammps | tail -n 1)"; status=1; fi
 
 # decks/prep/cut.in: the tiny packing without its bottom 0.2 m keeps exactly
 # the spheres above (counted here from the data file: atom-ID molecule type
