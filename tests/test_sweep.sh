@@ -37,6 +37,21 @@ if tail -n +2 s/summary.csv | awk -F, '{ for (i = 2; i <= 6; i++) if ($i == "" |
   echo "FAIL: a summary row misses a value"; status=1
 fi
 
+# 1b. a copy of the decks away from the build (the default --lmp then is
+# PATH's lmp): the summary's dem-collect follows --lmp; every run is done,
+# so only the summary is rewritten
+cp -r "$decks" decks_copy
+rm -f s/summary.csv
+bash decks_copy/runway/sweep.sh --design design.csv --out s --jobs 1 --lmp "$lmp" "${tiny[@]}" | tee copy.txt
+grep -q "3 runs in design.csv, 3 already done, 0 to run" copy.txt && [ "$(tail -n +2 s/summary.csv | wc -l)" = 3 ] &&
+  echo "ok: decks copy: the summary rewritten with --lmp's dem-collect" || { echo "FAIL: decks copy: no summary"; status=1; }
+# no dem-collect next to --lmp nor on PATH: refused before any run
+mkdir -p nocollect && ln -s "$lmp" nocollect/lmp
+out=$(PATH=/usr/bin:/bin bash "$decks/runway/sweep.sh" --design design.csv --out nc --lmp "$work/nocollect/lmp" 2>&1) &&
+  { echo "FAIL: a sweep without dem-collect accepted"; status=1; }
+echo "$out" | grep -qF "dem-collect (it writes the summary) is neither next to $work/nocollect/lmp nor on PATH" && [ ! -d nc/run_1 ] &&
+  echo "ok: no dem-collect -> refused" || { echo "FAIL: no dem-collect: $out"; status=1; }
+
 # 2. the partition path gives the same rows
 bash "$decks/runway/sweep.sh" --design design.csv --out p --partition --jobs 2 --lmp "$lmp" "${tiny[@]}" | tee part.txt
 for r in 1 2 3; do
@@ -48,6 +63,11 @@ done
 # rows still to run (it reads stdin); both rows finish
 bash "$decks/runway/sweep.sh" --design design.csv --out m --jobs 1 --np 2 --rows 1,2 --lmp "$lmp" "${tiny[@]}" | tee mpi.txt
 [ -f m/run_1/DONE ] && [ -f m/run_2/DONE ] || { echo "FAIL: --np 2 did not run both rows"; status=1; }
+
+# --help: the header's usage, no code
+help=$(bash "$decks/runway/sweep.sh" --help)
+echo "$help" | grep -q -- "--design   CSV with columns" && ! echo "$help" | grep -q "set -euo" &&
+  echo "ok: --help" || { echo "FAIL: --help printed: $help"; status=1; }
 
 # 3. refusals
 printf 'run,mass_kg,striking_velocity_m_s,slab_thickness_m\n1,3,100,0.08\n' > other.csv

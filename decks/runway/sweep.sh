@@ -15,7 +15,8 @@
 #   --np       MPI ranks per run (default 1: plain lmp)
 #   --partition  one `mpirun -np (jobs x np) lmp -partition jobs x np` over the rows
 #              with LAMMPS's uloop (each partition takes the next unfinished row)
-#   --lmp      LAMMPS with the runwaydem styles (default: build/lmp of this tree, else lmp)
+#   --lmp      LAMMPS with the runwaydem styles (default: build/lmp of this tree, else lmp);
+#              the dem-collect next to it (else on PATH) writes the summary
 #   after --   extra arguments for every run (e.g. -var res paper -var hs 2.0)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -23,7 +24,6 @@ decks=$(cd "$here/.." && pwd)
 design=$decks/data/runway_dop.csv out=sweep jobs=0 np=1 partition=0 rows="" dry=0
 lmp=$decks/../build/lmp
 [ -x "$lmp" ] || lmp=lmp
-collect=$(dirname "$lmp")/dem-collect
 die() { echo "sweep.sh: error: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case $1 in
@@ -35,7 +35,7 @@ while [ $# -gt 0 ]; do
     --lmp) lmp=${2:?}; shift 2 ;;
     --rows) rows=${2:?}; shift 2 ;;
     --dry-run) dry=1; shift ;;
-    -h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
     --) shift; break ;;
     *) die "unknown option '$1' (see --help)" ;;
   esac
@@ -47,6 +47,11 @@ ncores=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc 2>/dev/null || echo 1)
 [ "$jobs" -gt 0 ] || jobs=$(( ncores / np > 0 ? ncores / np : 1 ))
 [ -f "$design" ] || die "--design $design: no such file"
 command -v "$lmp" > /dev/null || die "--lmp $lmp: not found"
+# dem-collect writes the summary: the one next to the LAMMPS binary, else PATH's
+lmpbin=$(command -v "$lmp")
+collect=$(dirname "$lmpbin")/dem-collect
+[ -x "$collect" ] || collect=$(command -v dem-collect || true)
+[ -n "$collect" ] || die "dem-collect (it writes the summary) is neither next to $lmpbin nor on PATH"
 export OMPI_ALLOW_RUN_AS_ROOT=${OMPI_ALLOW_RUN_AS_ROOT:-1} OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}
 
 # ---- the design: id mass v0 hc per line, checked
@@ -162,8 +167,11 @@ dirs=()
 while read -r id m v h; do [ -f "$out/run_$id/DONE" ] && dirs+=("$out/run_$id"); done <<< "$table"
 ndone=${#dirs[@]}
 if [ "$ndone" -gt 0 ]; then
-  "$collect" "${dirs[@]}" -o "$out/summary.csv.tmp" --force --quiet && mv "$out/summary.csv.tmp" "$out/summary.csv"
-  echo "sweep.sh: $ndone of $ntot runs in $out/summary.csv"
+  if "$collect" "${dirs[@]}" -o "$out/summary.csv.tmp" --force --quiet && mv "$out/summary.csv.tmp" "$out/summary.csv"; then
+    echo "sweep.sh: $ndone of $ntot runs in $out/summary.csv"
+  else
+    echo "sweep.sh: error: $collect could not write $out/summary.csv from the $ndone finished runs" >&2; status=1
+  fi
 fi
 [ "$ndone" -eq "$ntot" ] || { echo "sweep.sh: $((ntot - ndone)) runs not finished: run the same command again to resume" >&2; status=1; }
 exit $status
