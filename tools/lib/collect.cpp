@@ -145,7 +145,9 @@ bool plot_decelerations(const std::vector<RunRow> &rows, const CollectOptions &o
     data << "$d" << n << " << EOD\n";
     for (size_t k = 0; k < tt.size(); k++) data << tt[k] * 1e3 << " " << g[k] << "\n";
     data << "EOD\n";
-    plot << (n ? ", " : "plot ") << "$d" << n << " using 1:2 with lines lw 2 title '" << title << "'";
+    // gnuplot cycles eight colours: the next eight curves are dashed
+    plot << (n ? ", " : "plot ") << "$d" << n << " using 1:2 with lines lw 2 dt " << n / 8 + 1 << " title '" << title
+         << "'";
     n++;
   }
   if (n == 0) throw InputError("no run folder has a " + opt.deceleration + " to plot");
@@ -168,7 +170,8 @@ bool plot_dop_velocity(const std::vector<RunRow> &rows, const std::string &png)
     data << "EOD\n";
     char t[64];
     std::snprintf(t, sizeof t, "%g kg, slab %g m", key.first, key.second);
-    plot << (n ? ", " : "plot ") << "$g" << n << " using 1:2 with linespoints lw 2 pt 7 title '" << t << "'";
+    plot << (n ? ", " : "plot ") << "$g" << n << " using 1:2 with linespoints lw 2 pt 7 dt " << n / 8 + 1 << " title '"
+         << t << "'";
     n++;
   }
   return gnuplot(data.str() + "set grid\nset key top left\nset xlabel 'striking velocity [m/s]'\n"
