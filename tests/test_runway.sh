@@ -70,6 +70,8 @@ for variant in "nocrush s_crush 0" "rateoff c_tau 0"; do
 done
 grep -q '^pair_coeff *2 2 macro .* crush' nocrush/log.lammps && { echo "FAIL: s_crush 0 still gave pair_coeff ... crush"; status=1; }
 grep -q '^bond_coeff *1 macro .* rate 0 10$' rateoff/log.lammps || { echo "FAIL: c_tau 0 did not reach bond_coeff 1 ... rate 0 10"; status=1; }
+grep -q '^materials: concrete bonds rate tau 1e-4 s gmax 10 ' np1/log.lammps && grep -q '^materials: concrete bonds rate-independent$' rateoff/log.lammps ||
+  { echo "FAIL: the log does not say which concrete bond law runs"; status=1; }
 # -var c_gf (bond softening) takes the place of the shot rate law (bond_coeff
 # refuses the two together)
 (mkdir -p soften && cd soften && "$lmp" -in "$decks/runway/runway.in" "${tiny[@]}" -var c_gf 100 -var nsettle 500 -var nmax 500 \
