@@ -46,9 +46,8 @@ extra=("$@")
 ncores=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc 2>/dev/null || echo 1)    # nproc alone obeys OMP_NUM_THREADS
 [ "$jobs" -gt 0 ] || jobs=$(( ncores / np > 0 ? ncores / np : 1 ))
 [ -f "$design" ] || die "--design $design: no such file"
-command -v "$lmp" > /dev/null || die "--lmp $lmp: not found"
+lmpbin=$(command -v "$lmp") || die "--lmp $lmp: not found"
 # dem-collect writes the summary: the one next to the LAMMPS binary, else PATH's
-lmpbin=$(command -v "$lmp")
 collect=$(dirname "$lmpbin")/dem-collect
 [ -x "$collect" ] || collect=$(command -v dem-collect || true)
 [ -n "$collect" ] || die "dem-collect (it writes the summary) is neither next to $lmpbin nor on PATH"
