@@ -176,6 +176,9 @@ set_tests_properties(dem_surrogate_text_column PROPERTIES PASS_REGULAR_EXPRESSIO
 add_test(NAME dem_surrogate_ballistic COMMAND ${_ds} ballistic --data ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/residual.csv --bootstrap 100)
 set_tests_properties(dem_surrogate_ballistic PROPERTIES PASS_REGULAR_EXPRESSION
   "mass_kg 9, slab_thickness_m 0.3: Vbl = 240.0 m/s(.|\n)*mass_kg 13, slab_thickness_m 0.3: Vbl = 210.0 m/s")
+add_test(NAME dem_surrogate_ballistic_few COMMAND ${_ds} ballistic --data ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/residual_few.csv --bootstrap 100)
+set_tests_properties(dem_surrogate_ballistic_few PROPERTIES PASS_REGULAR_EXPRESSION
+  "slab_thickness_m 0.3: Vbl = 225.0 m/s \\[225.0, 225.0\\] \\([0-9]+ fits\\), a = 0.600, p = 2.00 \\(held: 2 perforating velocities\\)(.|\n)*data bracket \\(222, 230\\](.|\n)*slab_thickness_m 0.4: Recht-Ipson fit with p held needs 2 perforating shots at different velocities, got 1: Vbl lies in \\(260, 290\\]")
 add_test(NAME dem_surrogate_analytic COMMAND ${_ds} analytic --mass 13 --velocity 250 --slab 0.3)
 set_tests_properties(dem_surrogate_analytic PROPERTIES PASS_REGULAR_EXPRESSION "Forrestal et al. \\(1994\\) DOP, semi-infinite concrete: 0.329[0-9] m(.|\n)*modified NDRC DOP: +0.326[0-9] m")
 add_test(NAME dem_surrogate_cv_dimensionless

@@ -68,6 +68,43 @@ TEST(Ballistic, RechtIpsonRecoversTheLimitWithBootstrapInterval)
   EXPECT_THROW(fit_recht_ipson({200, 210, 220, 230}, {0, 0, 0, 0}), InputError);
 }
 
+TEST(Ballistic, TwoPerforatingVelocitiesHoldPAtTwo)
+{
+  // Recht-Ipson with p = 2, a = 0.6, Vbl = 225 m/s: Vr(230) = 0.6 sqrt(230^2 - 225^2) = 28.618,
+  // Vr(260) = 0.6 sqrt(260^2 - 225^2) = 78.166 (by hand); three stopped shots below
+  const std::vector<double> vs = {200, 215, 222, 230, 260}, vr = {0, 0, 0, 28.618, 78.166};
+  const auto fit = fit_recht_ipson(vs, vr);
+  EXPECT_TRUE(fit.p_held);
+  EXPECT_EQ(fit.p, 2.0);
+  EXPECT_EQ(fit.perforating, 2);
+  EXPECT_NEAR(fit.vbl, 225.0, 0.05);
+  EXPECT_NEAR(fit.a, 0.6, 1e-3);
+  EXPECT_EQ(fit.v_stopped, 222.0);
+  EXPECT_EQ(fit.v_perforated, 230.0);
+  // every resample that keeps both perforating shots passes through them: the same Vbl
+  const auto bi = bootstrap_vbl(vs, vr, 200, 3, 0.95, fit.p);
+  EXPECT_GT(bi.samples, 50);
+  EXPECT_NEAR(bi.lo, 225.0, 0.05);
+  EXPECT_NEAR(bi.hi, 225.0, 0.05);
+  // with p fitted, two perforating velocities leave one parameter free: refused
+  EXPECT_THROW(fit_recht_ipson(vs, vr, -1.0), InputError);
+  // the same perforating velocity twice counts once
+  EXPECT_THROW(fit_recht_ipson({200, 230, 230, 260}, {0, 28.6, 28.7, 78.2}, -1.0), InputError);
+}
+
+TEST(Ballistic, OnePerforatingVelocityGivesTheBracketOnly)
+{
+  // any Vbl in (260, 290) fits one perforating shot exactly: no fit, the bracket named
+  try {
+    fit_recht_ipson({200, 230, 260, 290}, {0, 0, 0, 52.3});
+    FAIL() << "one perforating shot was fitted";
+  } catch (const InputError &e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("got 1"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("(260, 290]"), std::string::npos) << msg;
+  }
+}
+
 // Young (1997): hand values in the report's US units. 13 kg = 28.660 lb, 76.2 mm, CRH 3, 23 MPa,
 // 1.83 m wide thick target (Tc = 6), 250 m/s = 820.21 ft/s:
 // N = 0.18 sqrt(2.75) + 0.56 = 0.858496; S = 0.085 * 11 * 6^-0.06 * (35/23)^0.3 = 0.952411;

@@ -461,10 +461,20 @@ int cmd_ballistic(const std::string &data, const std::string &vs_col, const std:
     }
     try {
       const auto fit = fit_recht_ipson(g.second.first, g.second.second);
-      const auto bi = bootstrap_vbl(g.second.first, g.second.second, boot, seed);
-      std::printf("%s: Vbl = %.1f m/s [%.1f, %.1f] (%d fits), a = %.3f, p = %.2f, RMSE %.2f m/s, %zu shots\n",
-                  name.empty() ? "all" : name.c_str(), fit.vbl, bi.lo, bi.hi, bi.samples, fit.a, fit.p, fit.rmse,
-                  g.second.first.size());
+      // the resamples keep the full fit's choice: p held, or p fitted
+      const auto bi = bootstrap_vbl(g.second.first, g.second.second, boot, seed, 0.95, fit.p_held ? fit.p : -1.0);
+      const bool outside = (fit.v_stopped > 0.0 && fit.vbl < fit.v_stopped) || fit.vbl > fit.v_perforated;
+      char bracket[96];
+      if (fit.v_stopped > 0.0)
+        std::snprintf(bracket, sizeof(bracket), "data bracket (%g, %g]%s", fit.v_stopped, fit.v_perforated,
+                      outside ? " (Vbl outside it)" : "");
+      else
+        std::snprintf(bracket, sizeof(bracket), "no stopped shot (Vbl extrapolated below %g)", fit.v_perforated);
+      std::printf("%s: Vbl = %.1f m/s [%.1f, %.1f] (%d fits), a = %.3f, p = %.2f%s, RMSE %.2f m/s, %zu shots, "
+                  "%d perforating; %s\n",
+                  name.empty() ? "all" : name.c_str(), fit.vbl, bi.lo, bi.hi, bi.samples, fit.a, fit.p,
+                  fit.p_held ? " (held: 2 perforating velocities)" : "", fit.rmse, g.second.first.size(),
+                  fit.perforating, bracket);
     } catch (const InputError &e) {
       std::printf("%s: %s\n", name.empty() ? "all" : name.c_str(), e.what());
     }
