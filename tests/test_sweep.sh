@@ -13,7 +13,8 @@ trap 'kill -- -$pid 2>/dev/null || true; rm -rf "$work"' EXIT
 pid=999999999
 cd "$work"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-printf 'run,mass_kg,striking_velocity_m_s,slab_thickness_m\n1,3,100,0.06\n2,3,110,0.06\n3,3,90,0.06\n' > design.csv
+# row 3 writes the slab as 0.060: the same slab, so the same packing as 0.06
+printf 'run,mass_kg,striking_velocity_m_s,slab_thickness_m\n1,3,100,0.06\n2,3,110,0.06\n3,3,90,0.060\n' > design.csv
 tiny=(-- -var width 0.25 -var hs 0.4 -var dmin 0.02 -var dmax 0.03 -var vref tip -var dtfac 0.1 -var image no)
 status=0
 
@@ -36,6 +37,9 @@ cat s/summary.csv
 if tail -n +2 s/summary.csv | awk -F, '{ for (i = 2; i <= 6; i++) if ($i == "" || $i == "nan") bad = 1 } END { exit !bad }'; then
   echo "FAIL: a summary row misses a value"; status=1
 fi
+
+npk=$(ls s/packs/*.data | wc -l)
+[ "$npk" = 1 ] && echo "ok: 0.06 and 0.060 share one packing" || { echo "FAIL: $npk packings for one slab: $(ls s/packs)"; status=1; }
 
 # 1b. a copy of the decks away from the build (the default --lmp then is
 # PATH's lmp): the summary's dem-collect follows --lmp; every run is done,

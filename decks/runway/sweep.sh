@@ -67,7 +67,10 @@ table=$(awk -F, -v f="$design" '
     if (id in seen) { print "sweep.sh: error: " f ":" NR ": run " id " appears twice" > "/dev/stderr"; exit 3 }
     seen[id] = 1
     gsub(/[ \r]/, "", $col["mass_kg"]); gsub(/[ \r]/, "", $col["striking_velocity_m_s"]); gsub(/[ \r]/, "", $col["slab_thickness_m"])
-    print id, $col["mass_kg"], $col["striking_velocity_m_s"], $col["slab_thickness_m"] }
+    # the slab written as the deck default is (0.3 -> 0.30): the packing file name is made of
+    # the string, so 0.3 and 0.30 would make two packings of one slab
+    hc = sprintf("%.2f", h); if (hc + 0 != h) hc = $col["slab_thickness_m"]
+    print id, $col["mass_kg"], $col["striking_velocity_m_s"], hc }
   END { if (n == 0 && !err) { print "sweep.sh: error: " f ": no rows" > "/dev/stderr"; exit 3 } }' "$design") || exit 2
 if [ -n "$rows" ]; then
   table=$(echo "$table" | awk -v r=",$rows," 'index(r, "," $1 ",") > 0')
