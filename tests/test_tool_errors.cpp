@@ -118,7 +118,10 @@ TEST_F(ToolErrors, CurvesAndFits)
   expect_error([] { analyse_curve({0, 1, 2}, {0, -1, -2}); }, "has no positive stress");
   expect_error([] { analyse_curve({0, 1, 2}, {0, 1, 2}, 0.1, 0.4, {0, 1}); }, "lateral strain has 2 points, the curve 3");
   expect_error([] { analyse_curve({0, 1, 2}, {0, 1, 2}, 0.1, 0.4, {}, {0}); }, "broken-bond column has 1 points, the curve 3");
-  expect_error([] { fit_recht_ipson({100, 200, 300}, {0, 50, 150}); }, "needs at least 4 \\(Vs, Vr\\) pairs, got 3");
+  expect_error([] { fit_recht_ipson({100, 200, 300}, {0, 50}); }, "Recht-Ipson fit: 3 striking and 2 residual velocities");
+  expect_error([] { fit_recht_ipson({100, 200, 300}, {0, 0, 50}); },
+               "p held needs 2 perforating shots at different velocities, got 1: Vbl lies in \\(200, 300\\]");
+  expect_error([] { fit_recht_ipson({100, 200, 300}, {0, 40, 50}, -1.0); }, "p fitted needs 3 perforating shots");
   expect_error([] { fit_recht_ipson({100, 200, 300, 400}, {0, 0, 0, 0}); }, "no perforating shot");
   CriticalOptions co;
   co.vmin = 300;
