@@ -179,6 +179,24 @@ set_tests_properties(dem_surrogate_ballistic PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME dem_surrogate_ballistic_few COMMAND ${_ds} ballistic --data ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/residual_few.csv --bootstrap 100)
 set_tests_properties(dem_surrogate_ballistic_few PROPERTIES PASS_REGULAR_EXPRESSION
   "slab_thickness_m 0.3: Vbl = 225.0 m/s \\[225.0, 225.0\\] \\([0-9]+ fits\\), a = 0.600, p = 2.00 \\(held: 2 perforating velocities\\)(.|\n)*data bracket \\(222, 230\\](.|\n)*slab_thickness_m 0.4: Recht-Ipson fit with p held needs 2 perforating shots at different velocities, got 1: Vbl lies in \\(260, 290\\]")
+# the paper comparison of a sweep: session 16's nine runs against the 52-row design.
+# Row 3 (13 kg, 200 m/s, 30 cm) held in both: (0.660569 - 0.622) / 0.622 = +6.2%;
+# row 2 perforated in both (paper 3.486 > 0.2 + 0.48), no DOP error; row 1 not run
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME runway_compare_paper COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/decks/runway/compare_paper.py
+    ${CMAKE_SOURCE_DIR}/doc/data/runway/sweep52_design.csv ${CMAKE_SOURCE_DIR}/doc/data/runway/cases_s16.csv)
+  set_tests_properties(runway_compare_paper PROPERTIES PASS_REGULAR_EXPRESSION
+    "\n1,13,200,0.15,4.612,1,,,,,,,\n2,13,200,0.2,3.486,1,0.710,1,1,62.4,,1,[^\n]*\n3,13,200,0.3,0.622,0,0.661,0,0,0.0,6.2,1,")
+  add_test(NAME runway_compare_paper_usage COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/decks/runway/compare_paper.py
+    ${CMAKE_SOURCE_DIR}/doc/data/runway/sweep52_design.csv)
+  set_tests_properties(runway_compare_paper_usage PROPERTIES PASS_REGULAR_EXPRESSION
+    "compare_paper.py: error: need DESIGN.csv and at least one RUNS.csv")
+  add_test(NAME runway_compare_paper_missing COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/decks/runway/compare_paper.py
+    ${CMAKE_SOURCE_DIR}/doc/data/runway/sweep52_design.csv no_such_runs.csv)
+  set_tests_properties(runway_compare_paper_missing PROPERTIES PASS_REGULAR_EXPRESSION
+    "compare_paper.py: error: no_such_runs.csv: ")
+endif()
 add_test(NAME dem_surrogate_analytic COMMAND ${_ds} analytic --mass 13 --velocity 250 --slab 0.3)
 set_tests_properties(dem_surrogate_analytic PROPERTIES PASS_REGULAR_EXPRESSION "Forrestal et al. \\(1994\\) DOP, semi-infinite concrete: 0.329[0-9] m(.|\n)*modified NDRC DOP: +0.326[0-9] m")
 add_test(NAME dem_surrogate_cv_dimensionless
