@@ -41,7 +41,9 @@ def read_rows(path, need):
     if missing:
         die("%s: no rows or no column %s" % (path, ", ".join(missing)))
     for i, r in enumerate(rows, 2):
-        for c in need[:3]:
+        for c in need:
+            if c == "run":
+                continue
             try:
                 float(r[c])
             except (TypeError, ValueError):

@@ -59,17 +59,16 @@ RechtIpson fit_recht_ipson(const std::vector<double> &vs, const std::vector<doub
     throw InputError("Recht-Ipson fit: " + std::to_string(vs.size()) + " striking and " +
                      std::to_string(vr.size()) + " residual velocities");
   // the data's bracket: Vbl between the fastest stopped shot and the slowest perforating one
-  double stopped = 0.0, perf = 1e300;
+  double stopped = 0.0;
   std::set<double> perforating;
   for (size_t k = 0; k < vs.size(); k++) {
-    if (vr[k] <= 0.0) {
+    if (vr[k] <= 0.0)
       stopped = std::max(stopped, vs[k]);
-    } else {
-      perf = std::min(perf, vs[k]);
+    else
       perforating.insert(vs[k]);
-    }
   }
   if (perforating.empty()) throw InputError("Recht-Ipson fit: no perforating shot (all residual velocities are 0)");
+  const double perf = *perforating.begin();    // the slowest perforating shot
   const int np = static_cast<int>(perforating.size());
   // free parameters: (a, p, Vbl), or (a, Vbl) with p held; each needs a perforating velocity
   const double p_held = p_mode > 0.0 ? p_mode : (p_mode == 0.0 && np < 3 ? 2.0 : 0.0);
