@@ -196,6 +196,24 @@ if(Python3_Interpreter_FOUND)
     ${CMAKE_SOURCE_DIR}/doc/data/runway/sweep52_design.csv no_such_runs.csv)
   set_tests_properties(runway_compare_paper_missing PROPERTIES PASS_REGULAR_EXPRESSION
     "compare_paper.py: error: no_such_runs.csv: ")
+  # velocity at depth: fixture values by hand: 0.2 m lies halfway between
+  # (0.10, 180) and (0.30, 140) -> 160; 0.35 m first reached at the 4th line
+  # (100; the rebound to 0.34 and back to 0.36 does not count again);
+  # 0.5 m never reached -> empty; the depth at rest is the largest, 0.36
+  add_test(NAME runway_vdepth COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/decks/runway/vdepth.py
+    --depths 0,0.2,0.35,0.5 --label row=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt)
+  set_tests_properties(runway_vdepth PROPERTIES PASS_REGULAR_EXPRESSION
+    "^run,dop_m,v_at_0,v_at_0.2,v_at_0.35,v_at_0.5\nrow,0.36,200.00,160.00,100.00,\n$")
+  # bad input: the message names the bad value, the exit status is 2 and
+  # nothing is written to stdout (the CSV header is printed after every file is read)
+  add_test(NAME runway_vdepth_bad COMMAND sh -c "\"$0\" \"$1\" --depths 0.1 \"$2\"; echo rc=$?"
+    ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/decks/runway/vdepth.py ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_bad.txt)
+  set_tests_properties(runway_vdepth_bad PROPERTIES PASS_REGULAR_EXPRESSION
+    "^vdepth.py: error: [^\n]*vdepth_bad.txt:3: depth '0.1x' or velocity '180' is not a number\nrc=2\n$")
+  add_test(NAME runway_vdepth_usage COMMAND sh -c "\"$0\" \"$1\" --depths 0.1,-1 \"$2\"; echo rc=$?"
+    ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/decks/runway/vdepth.py ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt)
+  set_tests_properties(runway_vdepth_usage PROPERTIES PASS_REGULAR_EXPRESSION
+    "^vdepth.py: error: --depths: depth -1 m is negative\nrc=2\n$")
 endif()
 add_test(NAME dem_surrogate_analytic COMMAND ${_ds} analytic --mass 13 --velocity 250 --slab 0.3)
 set_tests_properties(dem_surrogate_analytic PROPERTIES PASS_REGULAR_EXPRESSION "Forrestal et al. \\(1994\\) DOP, semi-infinite concrete: 0.329[0-9] m(.|\n)*modified NDRC DOP: +0.326[0-9] m")
