@@ -16,6 +16,7 @@ largest tip depth in the file), then one column per depth, v_at_D.
 Compares runs at the same depth (a wider target, a deeper layer, another
 packing), where their times differ. Standard library only.
 """
+import csv
 import sys
 
 
@@ -103,9 +104,10 @@ def main(argv):
         for d in depths:
             v = velocity_at(hist, d)
             cells.append("" if v is None else "%.2f" % v)
-        rows.append(",".join(cells))
-    print(",".join(["run", "dop_m"] + ["v_at_%g" % d for d in depths]))
-    print("\n".join(rows))
+        rows.append(cells)
+    out = csv.writer(sys.stdout, lineterminator="\n")  # quotes a NAME with a comma
+    out.writerow(["run", "dop_m"] + ["v_at_%g" % d for d in depths])
+    out.writerows(rows)
     return 0
 
 
