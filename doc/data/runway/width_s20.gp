@@ -14,18 +14,20 @@ set multiplot layout 1,2
 set grid
 set xlabel 'tip depth [m]'
 set ylabel 'velocity [m/s]'
-set key top right
+set key bottom left
+set xrange [0:1]
 set title "(a) 13 kg on a 40 cm slab over 0.6 m of sand: 0.5 m (dashed) and 1.0 m square (solid)"
 set arrow 1 from 0.40, graph 0 to 0.40, graph 1 nohead dt 3 lc rgb 'gray'
 set arrow 2 from 0.88, graph 0 to 0.88, graph 1 nohead dt 2 lc rgb 'gray'
-set label 1 "interface" at 0.41, graph 0.05
-set label 2 "tail leaves the slab" at 0.885, graph 0.95 right offset -0.5,0
+set label 1 "interface" at 0.41, graph 0.95
+set label 2 "tail leaves the slab" at 0.87, graph 0.95 right
 plot w.'w0.5_hc0.40_v190_s18pack.txt' u 3:4 w l lw 2 dt 2 lc rgb '#999999' t '0.5 m, 190 m/s (row 17)', \
      w.'w0.5_hc0.40_v220_s18pack.txt' u 3:4 w l lw 2 dt 2 lc rgb '#666666' t '0.5 m, 220 m/s (row 14)', \
      w.'w0.5_hc0.40_v250_s18pack.txt' u 3:4 w l lw 2 dt 2 lc rgb '#1f77b4' t '0.5 m, 250 m/s (row 16)', \
      w.'w0.5_hc0.40_v275_s19pack.txt' u 3:4 w l lw 2 dt 2 lc rgb '#2ca02c' t '0.5 m, 275 m/s (row 61)', \
      w.'w0.5_hc0.40_v290_s19pack.txt' u 3:4 w l lw 2 dt 2 lc rgb '#d62728' t '0.5 m, 290 m/s (row 60)', \
      w.'w1.0_hc0.40_v200.txt' u 3:4 w l lw 2 lc rgb '#9467bd' t '1.0 m, 200 m/s (row 4)', \
+     w.'w1.0_hc0.40_v240.txt' u 3:4 w l lw 2 lc rgb '#8c564b' t '1.0 m, 240 m/s', \
      w.'w1.0_hc0.40_v250.txt' u 3:4 w l lw 2 lc rgb '#1f77b4' t '1.0 m, 250 m/s', \
      w.'w1.0_hc0.40_v260.txt' u 3:4 w l lw 2 lc rgb '#ff7f0e' t '1.0 m, 260 m/s'
 unset arrow 1
@@ -33,7 +35,12 @@ unset arrow 2
 unset label 1
 unset label 2
 set title "(b) row 2 (13 kg, 200 m/s, 20 cm slab) on 1.5 m of sand"
+set key top right
+set xrange [0:1.2]
 set arrow 1 from 0.20, graph 0 to 0.20, graph 1 nohead dt 3 lc rgb 'gray'
+set arrow 2 from 0.68, graph 0 to 0.68, graph 1 nohead dt 2 lc rgb 'gray'
+set label 1 "interface" at 0.21, graph 0.05
+set label 2 "tail leaves the slab" at 0.69, graph 0.05
 plot dir.'/sand_depth_s19/row2_hs1.5.txt' u 3:4 w l lw 2 dt 2 lc rgb '#1f77b4' t '0.5 m square', \
      w.'w1.0_hc0.20_hs1.5_v200.txt' u 3:4 w l lw 2 lc rgb '#d62728' t '1.0 m square'
 unset multiplot
