@@ -56,8 +56,9 @@ def velocity_at(hist, depth):
     prev = None
     for d, v in hist:
         if d >= depth:
-            if prev is None or prev[0] == d:
+            if prev is None:  # reached at the first line
                 return v
+            # prev[0] < depth <= d here, so the interval is never empty
             f = (depth - prev[0]) / (d - prev[0])
             return prev[1] + f * (v - prev[1])
         prev = (d, v)
