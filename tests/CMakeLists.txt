@@ -196,25 +196,28 @@ if(Python3_Interpreter_FOUND)
     ${CMAKE_SOURCE_DIR}/doc/data/runway/sweep52_design.csv no_such_runs.csv)
   set_tests_properties(runway_compare_paper_missing PROPERTIES PASS_REGULAR_EXPRESSION
     "compare_paper.py: error: no_such_runs.csv: ")
-  # velocity at depth: fixture values by hand: 0.2 m lies halfway between
-  # (0.10, 180) and (0.30, 140) -> 160; 0.35 m first reached at the 4th line
-  # (100; the rebound to 0.34 and back to 0.36 does not count again);
-  # 0.5 m never reached -> empty; the depth at rest is the largest, 0.36
-  add_test(NAME runway_vdepth COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/decks/runway/vdepth.py
-    --depths 0,0.2,0.35,0.5 --label row=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt)
-  set_tests_properties(runway_vdepth PROPERTIES PASS_REGULAR_EXPRESSION
-    "^run,dop_m,v_at_0,v_at_0.2,v_at_0.35,v_at_0.5\nrow,0.36,200.00,160.00,100.00,\n$")
-  # bad input: the message names the bad value, the exit status is 2 and
-  # nothing is written to stdout (the CSV header is printed after every file is read)
-  add_test(NAME runway_vdepth_bad COMMAND sh -c "\"$0\" \"$1\" --depths 0.1 \"$2\"; echo rc=$?"
-    ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/decks/runway/vdepth.py ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_bad.txt)
-  set_tests_properties(runway_vdepth_bad PROPERTIES PASS_REGULAR_EXPRESSION
-    "^vdepth.py: error: [^\n]*vdepth_bad.txt:3: depth '0.1x' or velocity '180' is not a number\nrc=2\n$")
-  add_test(NAME runway_vdepth_usage COMMAND sh -c "\"$0\" \"$1\" --depths 0.1,-1 \"$2\"; echo rc=$?"
-    ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/decks/runway/vdepth.py ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt)
-  set_tests_properties(runway_vdepth_usage PROPERTIES PASS_REGULAR_EXPRESSION
-    "^vdepth.py: error: --depths: depth -1 m is negative\nrc=2\n$")
 endif()
+# dem-vdepth on the hand-made history (the interpolation itself is unit-tested
+# in lammps_io): 0.2 m lies halfway between (0.10, 180) and (0.30, 140) -> 160;
+# 0.35 m first reached at the 4th line (100; the rebound to 0.34 and back to
+# 0.36 does not count again); 0.5 m never reached -> empty; DOP 0.36
+set(_dv ${CMAKE_BINARY_DIR}/dem-vdepth)
+add_test(NAME dem_vdepth COMMAND ${_dv} --depths 0,0.2,0.35,0.5 --name row ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt)
+set_tests_properties(dem_vdepth PROPERTIES PASS_REGULAR_EXPRESSION
+  "^run,dop_m,v_at_0,v_at_0.2,v_at_0.35,v_at_0.5\nrow,0.36,200.00,160.00,100.00,\n$")
+# bad input: the message names the file, line and value, the exit status is
+# not 0 and nothing reaches stdout (every file is read before the CSV is written)
+add_test(NAME dem_vdepth_bad COMMAND sh -c "\"$0\" --depths 0.1 \"$1\" \"$2\" 2>/dev/null | wc -c; \"$0\" --depths 0.1 \"$1\" \"$2\" 2>&1 >/dev/null; echo rc=$?"
+  ${_dv} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_bad.txt)
+set_tests_properties(dem_vdepth_bad PROPERTIES PASS_REGULAR_EXPRESSION
+  "^0\ndem-vdepth: error: [^\n]*vdepth_bad.txt:4: column 'f_shot\\[5\\]' value '0.1x' is not a number\nrc=2\n$")
+add_test(NAME dem_vdepth_negative COMMAND sh -c "\"$0\" --depths 0.1,-1 \"$1\" 2>&1; echo rc=$?"
+  ${_dv} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt)
+set_tests_properties(dem_vdepth_negative PROPERTIES PASS_REGULAR_EXPRESSION "^dem-vdepth: error: --depths: depth -1 m is negative\nrc=2\n$")
+add_test(NAME dem_vdepth_names COMMAND sh -c "\"$0\" --name a --name b --depths 0.1 \"$1\" 2>&1; echo rc=$?"
+  ${_dv} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt)
+set_tests_properties(dem_vdepth_names PROPERTIES PASS_REGULAR_EXPRESSION
+  "^dem-vdepth: error: --name given 2 times for 1 files \\(give none or one per file\\)\nrc=2\n$")
 add_test(NAME dem_surrogate_analytic COMMAND ${_ds} analytic --mass 13 --velocity 250 --slab 0.3)
 set_tests_properties(dem_surrogate_analytic PROPERTIES PASS_REGULAR_EXPRESSION "Forrestal et al. \\(1994\\) DOP, semi-infinite concrete: 0.329[0-9] m(.|\n)*modified NDRC DOP: +0.326[0-9] m")
 add_test(NAME dem_surrogate_cv_dimensionless

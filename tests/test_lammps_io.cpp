@@ -3,10 +3,12 @@
 // changing atom counts and columns in another order (plain and gzip), a
 // truncated dump, dump local entries.
 #include "lammps_io.h"
+#include "vdepth.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -121,4 +123,41 @@ TEST(LammpsIO, DumpLocalEntries)
   int tension = 0;
   for (const auto &r : frames[0].rows) tension += r[mode] == 1.0;
   EXPECT_EQ(tension, 2);
+}
+
+// dem-vdepth's library on a hand-made history (depth 0, 0.1, 0.3, 0.35, then a
+// rebound to 0.34 and a second advance to 0.36; velocity 200, 180, 140, 100, -10, 5)
+TEST(VelocityAtDepth, InterpolatesAtTheFirstArrival)
+{
+  const DepthHistory h = read_depth_history(fx("vdepth_decel.txt"));
+  ASSERT_EQ(h.depth.size(), 6u);
+  EXPECT_DOUBLE_EQ(h.max_depth(), 0.36);
+  EXPECT_DOUBLE_EQ(velocity_at_depth(h, 0.0), 200.0);          // already there at the first line
+  EXPECT_NEAR(velocity_at_depth(h, 0.2), 160.0, 1e-12);        // half-way from 0.1 (180) to 0.3 (140)
+  EXPECT_NEAR(velocity_at_depth(h, 0.35), 100.0, 1e-12);       // a sample exactly at the depth
+  EXPECT_NEAR(velocity_at_depth(h, 0.345), 104.0, 1e-12);      // first arrival 0.3 -> 0.35, not the rebound's -6.25
+  EXPECT_NEAR(velocity_at_depth(h, 0.355), 1.25, 1e-12);       // reached only after the rebound: 0.34 -> 0.36
+  EXPECT_TRUE(std::isnan(velocity_at_depth(h, 0.5)));          // never reached
+}
+
+TEST(VelocityAtDepth, TableAndErrors)
+{
+  const DepthHistory h = read_depth_history(fx("vdepth_decel.txt"));
+  EXPECT_EQ(vdepth_csv({"a,b", "plain"}, {h, h}, {0.2, 0.5}),
+            "run,dop_m,v_at_0.2,v_at_0.5\n\"a,b\",0.36,160.00,\nplain,0.36,160.00,\n");
+  EXPECT_NE(error_of([&] { vdepth_csv({"a"}, {h, h}, {0.2}); }).find("1 names for 2 runs"), std::string::npos);
+  EXPECT_NE(error_of([] { read_depth_history(fx("vdepth_decel.txt"), "f_tip"); }).find("f_tip"), std::string::npos);
+  const std::string bad = error_of([] { read_depth_history(fx("vdepth_bad.txt")); });
+  EXPECT_NE(bad.find("vdepth_bad.txt:4"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("'0.1x'"), std::string::npos) << bad;
+}
+
+TEST(VelocityAtDepth, DepthList)
+{
+  EXPECT_EQ(parse_depths("0,0.2,1e-1"), (std::vector<double>{0.0, 0.2, 0.1}));
+  EXPECT_NE(error_of([] { parse_depths("0.1,-1"); }).find("depth -1 m is negative"), std::string::npos);
+  EXPECT_NE(error_of([] { parse_depths("0.1,0.2x"); }).find("'0.2x' is not a number"), std::string::npos);
+  EXPECT_NE(error_of([] { parse_depths("0.1,,0.2"); }).find("'' is not a number"), std::string::npos);
+  EXPECT_NE(error_of([] { parse_depths(""); }).find("is not a number"), std::string::npos);
+  EXPECT_NE(error_of([] { parse_depths("nan"); }).find("'nan' is not a number"), std::string::npos);
 }
