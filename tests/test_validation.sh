@@ -131,6 +131,18 @@ awk '/^Atoms/ {a = 1; next} a && NF >= 8 {n++; if ($6 < 0 || $7 < 0 || $6 * $6 +
 res_q2=$(grep '^RESULT validation' quarter2/log.lammps | tail -n 1)
 echo "own quarter packing: $res_q2"
 awk -v d="$(field "$res_q2" dop_m)" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: own quarter DOP"; status=1; }
+# -var pmass: the cone flies with that mass (the shape's is about 38 g for
+# the default 14.5 mm, 87 mm cone with its 1.5 mm wall); the tiny packing
+# reused
+mkdir -p pmass
+(cd pmass && "$lmp" -in "$decks/validation/sand.in" "${sand[@]}" -var pmass 0.1 -var angle 45 \
+   -var image no -var dumpfinal no -screen none -log log.lammps) ||
+  { echo "FAIL: sand.in -var pmass failed"; tail -n 5 pmass/log.lammps; status=1; }
+res_m=$(grep '^RESULT validation' pmass/log.lammps | tail -n 1)
+echo "pmass 0.1, angle 45: $res_m"
+[ "$(field "$res_m" mass_kg)" = 0.1 ] || { echo "FAIL: sand.in -var pmass 0.1 flew with mass $(field "$res_m" mass_kg)"; status=1; }
+m_shape=$(field "$(grep '^RESULT validation' sand/log.lammps | tail -n 1)" mass_kg)
+awk -v m="$m_shape" 'BEGIN { exit !(m > 0.030 && m < 0.045) }' || { echo "FAIL: sand.in's own cone mass $m_shape kg"; status=1; }
 expect_error() {    # deck regex -var overrides...
   local deck=$1 regex=$2 rc=0; shift 2
   "$lmp" -in "$decks/validation/$deck.in" "$@" -var decks "$decks" -screen none -log err.log > err.out 2>&1 < /dev/null || rc=$?
@@ -161,6 +173,7 @@ expect_error sand "gravity = -1 m/s\^2 must not be negative" -var gravity -1
 expect_error concrete "gravity needs rim = hold \(rim = elastic\)" -var gravity 9.8 -var rim elastic "${concrete[@]}"
 expect_error sand "wall = 0.01 m must lie in \(0, caliber/2\)" -var wall 0.01
 expect_error sand "angle = 90 degrees must lie in \(0, 90\)" -var angle 90
+expect_error sand "pmass = 0 kg: give a positive mass, or a negative value for the shape's" -var pmass 0
 expect_error sand "width = 0.05 m is below four calibres \(0.0145 m\)" -var width 0.05
 expect_error sand "dmax = 0.02 m exceeds the calibre 0.0145 m" -var dmax 0.02 -var width 0.1
 # graded targets: the grading variables, and a uniform packing given to a graded deck
