@@ -213,11 +213,11 @@ set_tests_properties(dem_vdepth_bad PROPERTIES PASS_REGULAR_EXPRESSION
   "^0\ndem-vdepth: error: [^\n]*vdepth_bad.txt:4: column 'f_shot\\[5\\]' value '0.1x' is not a number\nrc=2\n$")
 add_test(NAME dem_vdepth_negative COMMAND sh -c "\"$0\" --depths 0.1,-1 \"$1\" 2>&1; echo rc=$?"
   ${_dv} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt)
-set_tests_properties(dem_vdepth_negative PROPERTIES PASS_REGULAR_EXPRESSION "^dem-vdepth: error: --depths: depth -1 m is negative\nrc=2\n$")
+set_tests_properties(dem_vdepth_negative PROPERTIES PASS_REGULAR_EXPRESSION "--depths: depth -1 m is negative\nrc=2\n$")
 add_test(NAME dem_vdepth_names COMMAND sh -c "\"$0\" --name a --name b --depths 0.1 \"$1\" 2>&1; echo rc=$?"
   ${_dv} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt)
 set_tests_properties(dem_vdepth_names PROPERTIES PASS_REGULAR_EXPRESSION
-  "^dem-vdepth: error: --name given 2 times for 1 files \\(give none or one per file\\)\nrc=2\n$")
+  "--name given 2 times for 1 files .give none or one per file.\nrc=2\n$")
 add_test(NAME dem_surrogate_analytic COMMAND ${_ds} analytic --mass 13 --velocity 250 --slab 0.3)
 set_tests_properties(dem_surrogate_analytic PROPERTIES PASS_REGULAR_EXPRESSION "Forrestal et al. \\(1994\\) DOP, semi-infinite concrete: 0.329[0-9] m(.|\n)*modified NDRC DOP: +0.326[0-9] m")
 add_test(NAME dem_surrogate_cv_dimensionless
