@@ -173,7 +173,7 @@ expect_error sand "gravity = -1 m/s\^2 must not be negative" -var gravity -1
 expect_error concrete "gravity needs rim = hold \(rim = elastic\)" -var gravity 9.8 -var rim elastic "${concrete[@]}"
 expect_error sand "wall = 0.01 m must lie in \(0, caliber/2\)" -var wall 0.01
 expect_error sand "angle = 90 degrees must lie in \(0, 90\)" -var angle 90
-expect_error sand "pmass = 0 kg: give a positive mass, or a negative value for the shape's" -var pmass 0
+expect_error sand "pmass = 0 kg: give a positive mass, or a negative value for the mass of the shape" -var pmass 0
 expect_error sand "width = 0.05 m is below four calibres \(0.0145 m\)" -var width 0.05
 expect_error sand "dmax = 0.02 m exceeds the calibre 0.0145 m" -var dmax 0.02 -var width 0.1
 # graded targets: the grading variables, and a uniform packing given to a graded deck
