@@ -211,6 +211,13 @@ add_test(NAME dem_vdepth_bad COMMAND sh -c "\"$0\" --depths 0.1 \"$1\" \"$2\" 2>
   ${_dv} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_bad.txt)
 set_tests_properties(dem_vdepth_bad PROPERTIES PASS_REGULAR_EXPRESSION
   "^0\ndem-vdepth: error: [^\n]*vdepth_bad.txt:4: column 'f_shot\\[5\\]' value '0.1x' is not a number\nrc=2\n$")
+# -o: a file that exists is kept (its text unchanged) unless --force
+add_test(NAME dem_vdepth_out COMMAND sh -c "f=$(mktemp) && echo mine > \"$f\" && \"$0\" --depths 0.2 -o \"$f\" \"$1\" 2>&1; echo rc=$?; cat \"$f\"; \"$0\" --depths 0.2 -o \"$f\" --force \"$1\" && cat \"$f\"; rm -f \"$f\""
+  ${_dv} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt)
+set_tests_properties(dem_vdepth_out PROPERTIES PASS_REGULAR_EXPRESSION
+  "exists; not overwritten .use --force.\nrc=2\nmine\nrun,dop_m,v_at_0.2\n[^\n]*vdepth_decel.txt,0.36,160.00\n$")
+add_test(NAME dem_vdepth_help COMMAND ${_dv} --help)
+set_tests_properties(dem_vdepth_help PROPERTIES PASS_REGULAR_EXPRESSION "tip first reaches given depths(.|\n)*--depths")
 add_test(NAME dem_vdepth_negative COMMAND sh -c "\"$0\" --depths 0.1,-1 \"$1\" 2>&1; echo rc=$?"
   ${_dv} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt)
 set_tests_properties(dem_vdepth_negative PROPERTIES PASS_REGULAR_EXPRESSION "--depths: depth -1 m is negative\nrc=2\n$")
