@@ -155,6 +155,7 @@ TEST(VelocityAtDepth, TableAndErrors)
 TEST(VelocityAtDepth, DepthList)
 {
   EXPECT_EQ(parse_depths("0,0.2,1e-1"), (std::vector<double>{0.0, 0.2, 0.1}));
+  EXPECT_EQ(parse_depths("0.1, 0.2 "), (std::vector<double>{0.1, 0.2}));    // blanks trimmed as in read_csv
   EXPECT_NE(error_of([] { parse_depths("0.1,-1"); }).find("depth -1 m is negative"), std::string::npos);
   EXPECT_NE(error_of([] { parse_depths("0.1,0.2x"); }).find("'0.2x' is not a number"), std::string::npos);
   EXPECT_NE(error_of([] { parse_depths("0.1,,0.2"); }).find("'' is not a number"), std::string::npos);

@@ -19,14 +19,6 @@ std::vector<std::string> words(const std::string &line)
   return w;
 }
 
-bool to_number(const std::string &s, double &v)
-{
-  char *end = nullptr;
-  errno = 0;
-  v = std::strtod(s.c_str(), &end);
-  return !s.empty() && *end == '\0' && errno != ERANGE;
-}
-
 std::string where(const std::string &path, int line)
 {
   return path + ":" + std::to_string(line);
@@ -107,7 +99,7 @@ LogFile read_log(const std::string &path)
       bool numeric = true;
       for (const auto &s : w) {
         double v;
-        if (!to_number(s, v)) {
+        if (!parse_number(s, v)) {
           numeric = false;
           break;
         }
@@ -164,7 +156,7 @@ Table read_time_series(const std::string &path)
     std::vector<double> row;
     for (size_t i = 0; i < w.size(); i++) {
       double v;
-      if (!to_number(w[i], v))
+      if (!parse_number(w[i], v))
         throw InputError(where(path, lineno) + ": column '" + t.header[i] + "' value '" + w[i] + "' is not a number");
       row.push_back(v);
     }
@@ -211,7 +203,7 @@ std::vector<DumpFrame> read_dump(const std::string &path)
     expect("TIMESTEP");
     k++;
     double v;
-    if (k >= lines.size() || !to_number(words(lines[k]).empty() ? "" : words(lines[k])[0], v))
+    if (k >= lines.size() || !parse_number(words(lines[k]).empty() ? "" : words(lines[k])[0], v))
       throw InputError(where(path, static_cast<int>(k) + 1) + ": bad or missing timestep");
     fr.timestep = static_cast<long long>(v);
     k++;
@@ -219,7 +211,7 @@ std::vector<DumpFrame> read_dump(const std::string &path)
     const bool local = lines[k].rfind("ITEM: NUMBER OF ENTRIES", 0) == 0;
     if (!local) expect("NUMBER OF ATOMS");
     k++;
-    if (k >= lines.size() || !to_number(words(lines[k]).empty() ? "" : words(lines[k])[0], v) || v < 0)
+    if (k >= lines.size() || !parse_number(words(lines[k]).empty() ? "" : words(lines[k])[0], v) || v < 0)
       throw InputError(where(path, static_cast<int>(k) + 1) + ": bad or missing count");
     const long long n = static_cast<long long>(v);
     k++;
@@ -227,7 +219,7 @@ std::vector<DumpFrame> read_dump(const std::string &path)
     for (int d = 0; d < 3; d++) {
       k++;
       const auto b = k < lines.size() ? words(lines[k]) : std::vector<std::string>{};
-      if (b.size() < 2 || !to_number(b[0], fr.box[d][0]) || !to_number(b[1], fr.box[d][1]))
+      if (b.size() < 2 || !parse_number(b[0], fr.box[d][0]) || !parse_number(b[1], fr.box[d][1]))
         throw InputError(where(path, static_cast<int>(k) + 1) + ": bad box bounds line");
     }
     k++;
@@ -246,7 +238,7 @@ std::vector<DumpFrame> read_dump(const std::string &path)
                          std::to_string(fr.columns.size()));
       std::vector<double> row;
       for (size_t i = 0; i < w.size(); i++) {
-        if (!to_number(w[i], v))
+        if (!parse_number(w[i], v))
           throw InputError(where(path, static_cast<int>(k) + 1) + ": column '" + fr.columns[i] + "' value '" + w[i] +
                            "' is not a number");
         row.push_back(v);

@@ -11,8 +11,15 @@
 
 namespace runwaydem::post {
 
-namespace {
-std::vector<std::string> split(const std::string &line)
+bool parse_number(const std::string &s, double &v)
+{
+  char *end = nullptr;
+  errno = 0;
+  v = std::strtod(s.c_str(), &end);
+  return !s.empty() && *end == '\0' && errno != ERANGE;
+}
+
+std::vector<std::string> split_fields(const std::string &line)
 {
   std::vector<std::string> out;
   std::string cur;
@@ -25,7 +32,6 @@ std::vector<std::string> split(const std::string &line)
   if (!line.empty() && line.back() == ',') out.emplace_back();
   return out;
 }
-}    // namespace
 
 int Table::column(const std::string &name) const
 {
@@ -64,7 +70,7 @@ Table read_csv(const std::string &path)
   while (std::getline(in, line)) {
     lineno++;
     if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    auto f = split(line);
+    auto f = split_fields(line);
     if (t.header.empty()) {
       t.header = f;
       t.text_example.assign(f.size(), "");
@@ -75,10 +81,8 @@ Table read_csv(const std::string &path)
                        " fields, the header has " + std::to_string(t.header.size()));
     std::vector<double> row;
     for (size_t k = 0; k < f.size(); k++) {
-      char *end = nullptr;
-      errno = 0;
-      const double v = std::strtod(f[k].c_str(), &end);
-      if (f[k].empty() || *end != '\0' || errno == ERANGE) {
+      double v;
+      if (!parse_number(f[k], v)) {
         if (t.text_example[k].empty())
           t.text_example[k] = "line " + std::to_string(lineno) + ": '" + f[k] + "'";
         row.push_back(std::nan(""));

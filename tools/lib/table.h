@@ -31,6 +31,14 @@ struct Table {
 // column (NaN in rows); numeric_column() refuses such a column by name.
 Table read_csv(const std::string &path);
 
+// A number as every reader here takes it: strtod over the whole field, no
+// overflow; false for an empty field or trailing text.
+bool parse_number(const std::string &s, double &v);
+
+// The fields of a comma-separated line, blanks about each trimmed (a trailing
+// comma gives an empty last field; an empty line none).
+std::vector<std::string> split_fields(const std::string &line);
+
 // true when path names an existing file or folder
 bool file_exists(const std::string &path);
 

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <stdexcept>
 
 namespace runwaydem::post {
 
@@ -23,7 +22,6 @@ DepthHistory read_depth_history(const std::string &path, const std::string &dept
   const int cd = t.column(depth_column);
   const int cv = t.column(velocity_column);
   DepthHistory h;
-  h.source = path;
   for (const auto &row : t.rows) {
     h.depth.push_back(row[cd]);
     h.velocity.push_back(row[cv]);
@@ -61,24 +59,15 @@ std::string fmt(const char *f, double v)
 
 std::vector<double> parse_depths(const std::string &spec)
 {
+  std::vector<std::string> fields = split_fields(spec);
+  if (fields.empty()) fields.emplace_back();    // an empty list: its one field is empty
   std::vector<double> out;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = spec.find(',', start);
-    const std::string f = spec.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    size_t used = 0;
+  for (const auto &f : fields) {
     double d = 0.0;
-    try {
-      d = std::stod(f, &used);
-    } catch (const std::exception &) {
-      used = 0;
-    }
-    if (f.empty() || used != f.size() || !std::isfinite(d))
+    if (!parse_number(f, d) || !std::isfinite(d))
       throw InputError("--depths '" + spec + "': '" + f + "' is not a number (a comma-separated list of depths [m])");
     if (d < 0.0) throw InputError("--depths: depth " + f + " m is negative");
     out.push_back(d);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
   }
   return out;
 }

@@ -12,7 +12,6 @@
 namespace runwaydem::post {
 
 struct DepthHistory {
-  std::string source;
   std::vector<double> depth;       // tip depth [m], file order
   std::vector<double> velocity;    // axial velocity [m/s]
   double max_depth() const;        // the DOP of a run that came to rest
