@@ -225,6 +225,17 @@ add_test(NAME dem_vdepth_names COMMAND sh -c "\"$0\" --name a --name b --depths 
   ${_dv} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt)
 set_tests_properties(dem_vdepth_names PROPERTIES PASS_REGULAR_EXPRESSION
   "--name given 2 times for 1 files .give none or one per file.\nrc=2\n$")
+# --resistance by hand (A = 1 m^2, m 1 kg, rho 2): 0-0.1 m 200 -> 180 m/s: sigma
+# (40000 - 32400) / 0.2 = 0.038 MPa at rho vbar^2 0.0724 MPa; 0.1-0.3 m
+# 180 -> 140 m/s: 0.032 at 0.052; one run: no fit
+add_test(NAME dem_vdepth_resistance COMMAND ${_dv} --resistance --mass 1 --caliber 1.1283791670955126 --density 2
+  --depths 0,0.1,0.3 --name row ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt)
+set_tests_properties(dem_vdepth_resistance PROPERTIES PASS_REGULAR_EXPRESSION
+  "^from_m,to_m,run,v_from_m_s,v_to_m_s,rho_v2_MPa,sigma_MPa,sigma_over_rho_v2,fit_runs,fit_R_MPa,fit_N,fit_rms_MPa\n0,0.1,row,200.00,180.00,0.0724,0.038,0.5249,1,,,\n0.1,0.3,row,180.00,140.00,0.052,0.032,0.6154,1,,,\n$")
+add_test(NAME dem_vdepth_resistance_needs COMMAND sh -c "\"$0\" --resistance --caliber 0.1 --density 1 --depths 0,0.1 \"$1\" 2>&1; echo rc=$?"
+  ${_dv} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt)
+set_tests_properties(dem_vdepth_resistance_needs PROPERTIES PASS_REGULAR_EXPRESSION
+  "dem-vdepth: error: --resistance needs --mass\nrc=2\n$")
 add_test(NAME dem_surrogate_analytic COMMAND ${_ds} analytic --mass 13 --velocity 250 --slab 0.3)
 set_tests_properties(dem_surrogate_analytic PROPERTIES PASS_REGULAR_EXPRESSION "Forrestal et al. \\(1994\\) DOP, semi-infinite concrete: 0.329[0-9] m(.|\n)*modified NDRC DOP: +0.326[0-9] m")
 add_test(NAME dem_surrogate_cv_dimensionless

@@ -152,6 +152,72 @@ TEST(VelocityAtDepth, TableAndErrors)
   EXPECT_NE(bad.find("'0.1x'"), std::string::npos) << bad;
 }
 
+TEST(Resistance, WorkEnergyOverAWindow)
+{
+  DepthHistory h;
+  h.depth = {0.0, 0.1, 0.2};
+  h.velocity = {300.0, 200.0, 100.0};
+  // sigma = m (v1^2 - v2^2) / (2 A dz) = 1 (90000 - 40000) / (2 1 0.1) = 250000 Pa;
+  // rho vbar^2 = 2 (90000 + 40000) / 2 = 130000 Pa
+  const ResistancePoint p = mean_resistance(h, 0.0, 0.1, 1.0, 1.0, 2.0);
+  EXPECT_DOUBLE_EQ(p.v_from, 300.0);
+  EXPECT_DOUBLE_EQ(p.v_to, 200.0);
+  EXPECT_NEAR(p.stress, 250000.0, 1e-6);
+  EXPECT_NEAR(p.dyn_pressure, 130000.0, 1e-6);
+  // [0.05, 0.15]: 250 -> 150 m/s by interpolation: 0.5 (62500 - 22500) / (2 0.1) = 100000 Pa
+  EXPECT_NEAR(mean_resistance(h, 0.05, 0.15, 0.5, 1.0, 1.0).stress, 100000.0, 1e-6);
+  EXPECT_TRUE(std::isnan(mean_resistance(h, 0.1, 0.3, 1.0, 1.0, 1.0).stress));    // 0.3 never reached
+}
+
+TEST(Resistance, PonceletLeastSquares)
+{
+  // by hand: mean x 2.5, mean y 10.25, Sxx 5, Sxy 10.5: N 2.1, R 5.0;
+  // residuals -0.1, 0.3, -0.3, 0.1: SSR 0.2, rms sqrt(0.2 / 2)
+  const PonceletFit f = fit_poncelet({1, 2, 3, 4}, {7, 9.5, 11, 13.5});
+  EXPECT_EQ(f.n, 4);
+  EXPECT_NEAR(f.nose_factor, 2.1, 1e-12);
+  EXPECT_NEAR(f.strength, 5.0, 1e-12);
+  EXPECT_NEAR(f.rms, std::sqrt(0.1), 1e-12);
+  const PonceletFit two = fit_poncelet({1, 3}, {4, 8});    // exact through two points: no rms
+  EXPECT_NEAR(two.nose_factor, 2.0, 1e-12);
+  EXPECT_NEAR(two.strength, 2.0, 1e-12);
+  EXPECT_TRUE(std::isnan(two.rms));
+  EXPECT_TRUE(std::isnan(fit_poncelet({2, 2}, {4, 5}).nose_factor));    // one dynamic pressure
+  EXPECT_TRUE(std::isnan(fit_poncelet({2}, {4}).strength));
+  EXPECT_EQ(fit_poncelet({}, {}).n, 0);
+}
+
+TEST(Resistance, TableAndErrors)
+{
+  DepthHistory fast, slow;
+  fast.depth = {0.0, 0.1, 0.2};
+  fast.velocity = {300.0, 200.0, 100.0};
+  slow.depth = {0.0, 0.1, 0.15};
+  slow.velocity = {200.0, 100.0, 0.0};
+  // caliber 2/sqrt(pi): A = 1 m^2. Window 0-0.1: fast 0.25 MPa at 0.13, slow
+  // m (40000 - 10000) / 0.2 = 0.15 MPa at 0.05: N = 0.1 / 0.08 = 1.25,
+  // R = 0.25 - 1.25 0.13 = 0.0875 MPa. Window 0.1-0.2: slow never gets there.
+  const std::string csv = resistance_csv({"fast", "slow"}, {fast, slow}, {0.0, 0.1, 0.2}, 1.0,
+                                         2.0 / std::sqrt(M_PI), 2.0);
+  EXPECT_EQ(csv,
+            "from_m,to_m,run,v_from_m_s,v_to_m_s,rho_v2_MPa,sigma_MPa,sigma_over_rho_v2,fit_runs,fit_R_MPa,"
+            "fit_N,fit_rms_MPa\n"
+            "0,0.1,fast,300.00,200.00,0.13,0.25,1.923,2,0.0875,1.25,\n"
+            "0,0.1,slow,200.00,100.00,0.05,0.15,3,2,0.0875,1.25,\n"
+            "0.1,0.2,fast,200.00,100.00,0.05,0.15,3,1,,,\n"
+            "0.1,0.2,slow,100.00,,,,,1,,,\n");
+  const DepthHistory &h = fast;
+  EXPECT_NE(error_of([&] { resistance_csv({"a"}, {h}, {0.1, 0.1}, 1, 1, 1); }).find("must increase"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { resistance_csv({"a"}, {h}, {0.1}, 1, 1, 1); }).find("at least two"), std::string::npos);
+  EXPECT_NE(error_of([&] { resistance_csv({"a"}, {h}, {0, 0.1}, -2, 1, 1); }).find("--mass -2 kg"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { resistance_csv({"a"}, {h}, {0, 0.1}, 1, 0, 1); }).find("--caliber 0 m"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { resistance_csv({"a"}, {h}, {0, 0.1}, 1, 1, NAN); }).find("--density nan"),
+            std::string::npos);
+}
+
 TEST(VelocityAtDepth, DepthList)
 {
   EXPECT_EQ(parse_depths("0,0.2,1e-1"), (std::vector<double>{0.0, 0.2, 0.1}));

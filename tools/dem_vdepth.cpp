@@ -17,7 +17,8 @@ int main(int argc, char **argv)
                "one CSV row per deceleration history (fix ave/time file of fix projectile)."};
   std::vector<std::string> files, names;
   std::string depth_spec, out, depth_col = "f_shot[5]", vel_col = "f_shot[6]";
-  bool force = false;
+  bool force = false, resistance = false;
+  double mass = 0.0, caliber = 0.0, density = 0.0;
   app.add_option("files", files, "deceleration.txt files (fix ave/time: tip depth and velocity columns)")
       ->required();
   app.add_option("--depths", depth_spec, "comma-separated tip depths [m], each >= 0")->required();
@@ -25,6 +26,12 @@ int main(int argc, char **argv)
       ->allow_extra_args(false);    // one value an occurrence: the files stay positional
   app.add_option("--depth-column", depth_col, "tip depth column [m]")->capture_default_str();
   app.add_option("--velocity-column", vel_col, "axial velocity column [m/s]")->capture_default_str();
+  auto *res = app.add_flag("--resistance", resistance,
+                           "instead of velocities: the mean resistance stress between consecutive depths per run, "
+                           "and its fit sigma = R + N rho v^2 across the runs");
+  app.add_option("--mass", mass, "projectile mass [kg] (--resistance)")->needs(res);
+  app.add_option("--caliber", caliber, "projectile diameter [m] (--resistance)")->needs(res);
+  app.add_option("--density", density, "target bulk density [kg/m^3] (--resistance)")->needs(res);
   app.add_option("-o,--out", out, "CSV to write (default: stdout)");
   app.add_flag("--force", force, "overwrite --out");
   CLI11_PARSE(app, argc, argv);
@@ -36,7 +43,10 @@ int main(int argc, char **argv)
     if (names.empty()) names = files;
     std::vector<DepthHistory> runs;    // every file read before anything is written
     for (const auto &f : files) runs.push_back(read_depth_history(f, depth_col, vel_col));
-    const std::string csv = vdepth_csv(names, runs, depths);
+    for (const char *opt : {"--mass", "--caliber", "--density"})
+      if (resistance && app.count(opt) == 0) throw InputError(std::string("--resistance needs ") + opt);
+    const std::string csv = resistance ? resistance_csv(names, runs, depths, mass, caliber, density)
+                                       : vdepth_csv(names, runs, depths);
     if (out.empty())
       std::cout << csv;
     else

@@ -91,4 +91,89 @@ std::string vdepth_csv(const std::vector<std::string> &names, const std::vector<
   return out;
 }
 
+ResistancePoint mean_resistance(const DepthHistory &h, double d1, double d2, double mass, double area,
+                                double density)
+{
+  ResistancePoint p{d1, d2, velocity_at_depth(h, d1), velocity_at_depth(h, d2), 0.0, 0.0};
+  const double v1s = p.v_from * p.v_from, v2s = p.v_to * p.v_to;
+  // W = dE_k over the window: sigma A (d2 - d1) = m (v1^2 - v2^2) / 2
+  p.stress = mass * (v1s - v2s) / (2.0 * area * (d2 - d1));
+  p.dyn_pressure = density * 0.5 * (v1s + v2s);
+  return p;    // NaN velocities propagate: a window not reached has NaN stress
+}
+
+PonceletFit fit_poncelet(const std::vector<double> &x, const std::vector<double> &sigma)
+{
+  PonceletFit f;
+  f.n = static_cast<int>(x.size());
+  if (f.n < 2) return f;
+  double mx = 0.0, my = 0.0;
+  for (int k = 0; k < f.n; k++) {
+    mx += x[k];
+    my += sigma[k];
+  }
+  mx /= f.n;
+  my /= f.n;
+  double sxx = 0.0, sxy = 0.0;
+  for (int k = 0; k < f.n; k++) {
+    sxx += (x[k] - mx) * (x[k] - mx);
+    sxy += (x[k] - mx) * (sigma[k] - my);
+  }
+  if (!(sxx > 1e-12 * mx * mx)) return f;    // one dynamic pressure: R and N not separable
+  // least squares of sigma = R + N x: N = Sxy / Sxx, R = mean(sigma) - N mean(x)
+  f.nose_factor = sxy / sxx;
+  f.strength = my - f.nose_factor * mx;
+  if (f.n > 2) {
+    double ssr = 0.0;
+    for (int k = 0; k < f.n; k++) {
+      const double r = sigma[k] - f.strength - f.nose_factor * x[k];
+      ssr += r * r;
+    }
+    f.rms = std::sqrt(ssr / (f.n - 2));
+  }
+  return f;
+}
+
+std::string resistance_csv(const std::vector<std::string> &names, const std::vector<DepthHistory> &runs,
+                           const std::vector<double> &depths, double mass, double caliber, double density)
+{
+  if (names.size() != runs.size())
+    throw InputError(std::to_string(names.size()) + " names for " + std::to_string(runs.size()) + " runs");
+  if (!(mass > 0.0) || !std::isfinite(mass)) throw InputError("--mass " + fmt("%g", mass) + " kg must be positive");
+  if (!(caliber > 0.0) || !std::isfinite(caliber))
+    throw InputError("--caliber " + fmt("%g", caliber) + " m must be positive");
+  if (!(density > 0.0) || !std::isfinite(density))
+    throw InputError("--density " + fmt("%g", density) + " kg/m^3 must be positive");
+  if (depths.size() < 2) throw InputError("--resistance needs at least two --depths (a window between each pair)");
+  for (size_t w = 1; w < depths.size(); w++)
+    if (!(depths[w] > depths[w - 1]))
+      throw InputError("--depths must increase for --resistance: " + fmt("%g", depths[w]) + " after " +
+                       fmt("%g", depths[w - 1]));
+  const double area = M_PI * caliber * caliber / 4.0;
+  std::string out = "from_m,to_m,run,v_from_m_s,v_to_m_s,rho_v2_MPa,sigma_MPa,sigma_over_rho_v2,"
+                    "fit_runs,fit_R_MPa,fit_N,fit_rms_MPa\n";
+  const auto cell = [](const char *f, double v) { return std::isnan(v) ? std::string() : fmt(f, v); };
+  for (size_t w = 1; w < depths.size(); w++) {
+    std::vector<ResistancePoint> pts;
+    std::vector<double> x, y;
+    for (const auto &h : runs) {
+      pts.push_back(mean_resistance(h, depths[w - 1], depths[w], mass, area, density));
+      if (!std::isnan(pts.back().stress)) {
+        x.push_back(pts.back().dyn_pressure);
+        y.push_back(pts.back().stress);
+      }
+    }
+    const PonceletFit f = fit_poncelet(x, y);
+    const std::string fit = "," + std::to_string(f.n) + "," + cell("%.4g", f.strength / 1e6) + "," +
+        cell("%.4g", f.nose_factor) + "," + cell("%.4g", f.rms / 1e6);
+    for (size_t k = 0; k < runs.size(); k++) {
+      const ResistancePoint &p = pts[k];
+      out += fmt("%g", p.from) + "," + fmt("%g", p.to) + "," + csv_field(names[k]) + "," +
+          cell("%.2f", p.v_from) + "," + cell("%.2f", p.v_to) + "," + cell("%.4g", p.dyn_pressure / 1e6) + "," +
+          cell("%.4g", p.stress / 1e6) + "," + cell("%.4g", p.stress / p.dyn_pressure) + fit + "\n";
+    }
+  }
+  return out;
+}
+
 }    // namespace runwaydem::post

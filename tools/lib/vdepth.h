@@ -6,6 +6,7 @@
 #ifndef RUNWAYDEM_TOOLS_VDEPTH_H
 #define RUNWAYDEM_TOOLS_VDEPTH_H
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,45 @@ std::vector<double> parse_depths(const std::string &spec);
 // depth, v_at_<D> in m/s with two decimals, empty where never reached.
 std::string vdepth_csv(const std::vector<std::string> &names, const std::vector<DepthHistory> &runs,
                        const std::vector<double> &depths);
+
+// The target's resistance over depth windows, from the work-energy balance
+// of a rigid projectile: over [d1, d2] the mean axial stress on the calibre is
+//   sigma = m (v1^2 - v2^2) / (2 A (d2 - d1))                      (W = dE_k)
+// with v1, v2 the velocities at d1, d2 (velocity_at_depth), and the mean
+// dynamic pressure rho vbar^2 with vbar^2 = (v1^2 + v2^2) / 2. Across runs of
+// one projectile at different striking velocities, each window is fitted by
+// the Poncelet / cavity-expansion form sigma = R + N rho vbar^2 (least
+// squares): R is the target's strength term, N the nose factor times the
+// target's inertial coefficient (a frictionless cone in a continuum:
+// N = sin^2 of the half-angle, Forrestal & Luk).
+struct ResistancePoint {
+  double from, to;          // window [m]
+  double v_from, v_to;      // velocities at its ends [m/s]
+  double stress;            // sigma [Pa]
+  double dyn_pressure;      // rho vbar^2 [Pa]
+};
+// NaN stress and dyn_pressure when the tip never reaches d2 (or d1).
+ResistancePoint mean_resistance(const DepthHistory &h, double d1, double d2, double mass, double area,
+                                double density);
+
+struct PonceletFit {
+  int n = 0;                 // points fitted
+  double strength = std::numeric_limits<double>::quiet_NaN();     // R [Pa]
+  double nose_factor = std::numeric_limits<double>::quiet_NaN();  // N
+  double rms = std::numeric_limits<double>::quiet_NaN();          // sqrt(SSR / (n - 2)) [Pa]; NaN for n = 2
+};
+// sigma = R + N x by least squares; NaN fields unless at least two points
+// with different x (the two parameters need two dynamic pressures).
+PonceletFit fit_poncelet(const std::vector<double> &x, const std::vector<double> &sigma);
+
+// The table: one row per window (consecutive depths) and run, in order:
+// from_m,to_m,run,v_from_m_s,v_to_m_s,rho_v2_MPa,sigma_MPa,sigma_over_rho_v2,
+// fit_runs,fit_R_MPa,fit_N,fit_rms_MPa; the fit columns (the window's fit over
+// the runs that reached its lower end) repeat on the window's rows and are
+// empty where it has no fit. Needs at least two increasing depths; mass,
+// caliber and density must be positive (InputError naming the bad value).
+std::string resistance_csv(const std::vector<std::string> &names, const std::vector<DepthHistory> &runs,
+                           const std::vector<double> &depths, double mass, double caliber, double density);
 
 }    // namespace runwaydem::post
 
