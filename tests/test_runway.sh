@@ -142,6 +142,7 @@ expect_error "sand hs = 0.05 m is thinner than three elements" -var hs 0.05
 expect_error "bulge = -1 m must not be negative" -var bulge -1
 expect_error "vcut = 150 m/s must lie in \(0, v0\)" -var vcut 150
 expect_error "dtfac = 0.7 must lie in \(0, 0.5\]" -var dtfac 0.7
+expect_error "pmu = -1 \(projectile friction\) must not be negative" -var pmu -1
 expect_error "gravity = -9.8 m/s\^2 must not be negative" -var gravity -9.8
 expect_error "nsettle = 0 with gravity = 9.80665 m/s\^2" -var nsettle 0
 expect_error "sand parameters /nonexistent.params: no such file" -var sand /nonexistent.params

@@ -132,10 +132,10 @@ res_q2=$(grep '^RESULT validation' quarter2/log.lammps | tail -n 1)
 echo "own quarter packing: $res_q2"
 awk -v d="$(field "$res_q2" dop_m)" 'BEGIN { exit !(d > 0.005) }' || { echo "FAIL: own quarter DOP"; status=1; }
 # -var pmass: the cone flies with that mass (the shape's is about 38 g for
-# the default 14.5 mm, 87 mm cone with its 1.5 mm wall); the tiny packing
-# reused
+# the default 14.5 mm, 87 mm cone with its 1.5 mm wall); -var pmu / pdamp
+# reach fix projectile's mu / damp; the tiny packing reused
 mkdir -p pmass
-(cd pmass && "$lmp" -in "$decks/validation/sand.in" "${sand[@]}" -var pmass 0.1 -var angle 45 \
+(cd pmass && "$lmp" -in "$decks/validation/sand.in" "${sand[@]}" -var pmass 0.1 -var angle 45 -var pmu 0.25 -var pdamp 0.2 \
    -var image no -var dumpfinal no -screen none -log log.lammps) ||
   { echo "FAIL: sand.in -var pmass failed"; tail -n 5 pmass/log.lammps; status=1; }
 res_m=$(grep '^RESULT validation' pmass/log.lammps | tail -n 1)
@@ -143,6 +143,8 @@ echo "pmass 0.1, angle 45: $res_m"
 [ "$(field "$res_m" mass_kg)" = 0.1 ] || { echo "FAIL: sand.in -var pmass 0.1 flew with mass $(field "$res_m" mass_kg)"; status=1; }
 m_shape=$(field "$(grep '^RESULT validation' sand/log.lammps | tail -n 1)" mass_kg)
 awk -v m="$m_shape" 'BEGIN { exit !(m > 0.030 && m < 0.045) }' || { echo "FAIL: sand.in's own cone mass $m_shape kg"; status=1; }
+grep -Eq '^fix +shot all projectile .* damp 0.2 mu 0.25 ' pmass/log.lammps || { echo "FAIL: -var pmu 0.25 -var pdamp 0.2 did not reach fix projectile"; status=1; }
+grep -Eq '^fix +shot all projectile .* damp 0.1 mu 0.1 ' sand/log.lammps || { echo "FAIL: the default projectile contact is not damp 0.1 mu 0.1"; status=1; }
 expect_error() {    # deck regex -var overrides...
   local deck=$1 regex=$2 rc=0; shift 2
   "$lmp" -in "$decks/validation/$deck.in" "$@" -var decks "$decks" -screen none -log err.log > err.out 2>&1 < /dev/null || rc=$?
@@ -156,6 +158,8 @@ for deck in concrete sand; do
   expect_error $deck "need 0 < dmin < dmax \(dmin = 0.02, dmax = 0.01\)" -var dmin 0.02 -var dmax 0.01
   expect_error $deck "vcut = 0 m/s must lie in \(0, v0\)" -var vcut 0
   expect_error $deck "dtfac = 0 must lie in \(0, 0.5\]" -var dtfac 0
+  expect_error $deck "pmu = -0.1 \(projectile friction\) must not be negative" -var pmu -0.1
+  expect_error $deck "pdamp = 1 \(projectile contact damping ratio\) must lie in \[0, 1\)" -var pdamp 1
   expect_error $deck "concrete parameters /nonexistent: no such file" -var concrete /nonexistent
   expect_error $deck "sand parameters /nonexistent: no such file" -var sand /nonexistent
 done
