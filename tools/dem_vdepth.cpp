@@ -40,11 +40,11 @@ int main(int argc, char **argv)
     if (!names.empty() && names.size() != files.size())
       throw InputError("--name given " + std::to_string(names.size()) + " times for " +
                        std::to_string(files.size()) + " files (give none or one per file)");
+    for (const char *opt : {"--mass", "--caliber", "--density"})
+      if (resistance && app.count(opt) == 0) throw InputError("--resistance needs " + std::string(opt));
     if (names.empty()) names = files;
     std::vector<DepthHistory> runs;    // every file read before anything is written
     for (const auto &f : files) runs.push_back(read_depth_history(f, depth_col, vel_col));
-    for (const char *opt : {"--mass", "--caliber", "--density"})
-      if (resistance && app.count(opt) == 0) throw InputError(std::string("--resistance needs ") + opt);
     const std::string csv = resistance ? resistance_csv(names, runs, depths, mass, caliber, density)
                                        : vdepth_csv(names, runs, depths);
     if (out.empty())
