@@ -62,6 +62,12 @@ MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int 
         error->all(FLERR, "Illegal {}: crush lock = {} must lie in (0, 1] (a fraction of the smaller radius)",
                    cmd, c.lock);
       iarg += 3;
+    } else if (allow_friction && strcmp(arg[iarg], "harden") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Illegal {}: harden needs one value (h)", cmd);
+      c.harden = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(c.harden >= 0.0) || !std::isfinite(c.harden))
+        error->all(FLERR, "Illegal {}: crush hardening h = {} must be >= 0", cmd, c.harden);
+      iarg += 2;
     } else if (allow_rate && strcmp(arg[iarg], "rate") == 0) {
       if (iarg + 3 > narg) error->all(FLERR, "Illegal {}: rate needs two values (tau gmax)", cmd);
       c.tau = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -79,5 +85,7 @@ MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int 
     } else
       error->all(FLERR, "Illegal {}: unknown keyword '{}'", cmd, arg[iarg]);
   }
+  if (c.harden > 0.0 && c.crush == 0.0)
+    error->all(FLERR, "Illegal {}: harden {} needs crush sigma_c lock (it hardens the crushing)", cmd, c.harden);
   return c;
 }

@@ -15,15 +15,18 @@
                 R* = R_i R_j / (R_i + R_j), I* = I_i I_j / (I_i + I_j):
                 the cap stops the relative rolling in one step rather than
                 reverse it (no chatter at rest)
-     crushing   optional elastic-perfectly plastic normal law (grain
-                crushing, doc/pair_mohr_contact.md): with the plastic
-                overlap delta_p kept in the contact history,
-                  Fn = Kn max(0, delta - delta_p),  Fn <= F_c,
-                  delta_p = min(delta - F_c / Kn, lock min(R_i, R_j)) when
-                  Kn (delta - delta_p) would exceed F_c,
+     crushing   optional elastic-plastic normal law (grain crushing,
+                doc/pair_mohr_contact.md): with the plastic overlap delta_p
+                kept in the contact history and delta_L = lock min(R_i, R_j),
+                  Fn = Kn max(0, delta - delta_p),  Fn <= F_y(delta_p),
+                  F_y = F_c (1 + h delta_p / delta_L)       (linear hardening)
+                  delta_p = min((Kn delta - F_c) / (Kn + h F_c / delta_L),
+                                delta_L)                    (Kn (delta - delta_p) = F_y)
+                when Kn (delta - delta_p) would exceed F_y(delta_p);
                 F_c = sigma_c d^2 (macro, d = R_i + R_j, the d^2 scaling of
-                Eq. 10) or sigma_c in N (micro); once delta_p reaches the
-                lock the crushed pair is elastic again (no passing through)
+                Eq. 10) or sigma_c in N (micro); h = 0 (the default) is
+                perfectly plastic; once delta_p reaches the lock the crushed
+                pair is elastic again (no passing through)
 ------------------------------------------------------------------------- */
 
 #include "pair_mohr_contact.h"
@@ -57,7 +60,7 @@ static constexpr double INERTIA = 0.4;    // solid sphere: I = 0.4 m R^2
 PairMohrContact::PairMohrContact(LAMMPS *lmp) :
     PairGranHookeHistory(lmp), pmode(nullptr), pkn(nullptr), pks(nullptr), pmup(nullptr),
     pE(nullptr), pnu(nullptr), pmu(nullptr), pbn(nullptr), pbt(nullptr), pmur(nullptr),
-    pcrush(nullptr), plock(nullptr)
+    pcrush(nullptr), plock(nullptr), pharden(nullptr)
 {
   // contact history: the shear spring (3) and the plastic overlap delta_p (1);
   // on a transfer to the partner the shear changes sign, delta_p does not
@@ -124,13 +127,14 @@ void PairMohrContact::allocate_coeffs()
   memory->create(pmur, np1, np1, "pair:pmur");
   memory->create(pcrush, np1, np1, "pair:pcrush");
   memory->create(plock, np1, np1, "pair:plock");
+  memory->create(pharden, np1, np1, "pair:pharden");
   for (int i = 0; i < np1; i++)
     for (int j = 0; j < np1; j++) {
       pmode[i][j] = MICRO;
       pkn[i][j] = pks[i][j] = pmup[i][j] = 0.0;
       pE[i][j] = pnu[i][j] = pmu[i][j] = 0.0;
       pbn[i][j] = pbt[i][j] = pmur[i][j] = 0.0;
-      pcrush[i][j] = plock[i][j] = 0.0;
+      pcrush[i][j] = plock[i][j] = pharden[i][j] = 0.0;
     }
 }
 
@@ -148,6 +152,7 @@ void PairMohrContact::destroy_coeffs()
   memory->destroy(pmur);
   memory->destroy(pcrush);
   memory->destroy(plock);
+  memory->destroy(pharden);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -327,11 +332,12 @@ void PairMohrContact::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I J micro Kn Ks mu_p [damp beta_n beta_t] [friction mu_c] [rolling mu_r] [crush F_c lock]
-   pair_coeff I J macro E nu mu    [damp beta_n beta_t] [friction mu_c] [rolling mu_r] [crush sigma_c lock]
+   pair_coeff I J micro Kn Ks mu_p [damp beta_n beta_t] [friction mu_c] [rolling mu_r] [crush F_c lock [harden h]]
+   pair_coeff I J macro E nu mu    [damp beta_n beta_t] [friction mu_c] [rolling mu_r] [crush sigma_c lock [harden h]]
    friction: the sliding friction of Eq. (6) set directly instead of mu_p
    (micro value or Eq. (11) of mu); rolling: the rolling friction coefficient;
-   crush: the crushing force [N] (micro) or strength [Pa] (macro) and the lock
+   crush: the crushing force [N] (micro) or strength [Pa] (macro) and the lock;
+   harden: the crushing's linear hardening (the yield force (1 + h) F_c at the lock)
 ------------------------------------------------------------------------- */
 
 void PairMohrContact::coeff(int narg, char **arg)
@@ -389,6 +395,7 @@ void PairMohrContact::coeff(int narg, char **arg)
         pmur[a][b] = c.rolling;
         pcrush[a][b] = c.crush;
         plock[a][b] = c.lock;
+        pharden[a][b] = c.harden;
       }
       setflag[i][j] = 1;
       count++;
@@ -432,7 +439,8 @@ void PairMohrContact::write_restart(FILE *fp)
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (!setflag[i][j]) continue;
       fwrite(&pmode[i][j], sizeof(int), 1, fp);
-      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur, pcrush, plock}) fwrite(&a[i][j], sizeof(double), 1, fp);
+      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur, pcrush, plock, pharden})
+        fwrite(&a[i][j], sizeof(double), 1, fp);
     }
 }
 
@@ -449,7 +457,7 @@ void PairMohrContact::read_restart(FILE *fp)
       if (me == 0) utils::sfread(FLERR, &pmode[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&pmode[i][j], 1, MPI_INT, 0, world);
       pmode[j][i] = pmode[i][j];
-      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur, pcrush, plock}) {
+      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur, pcrush, plock, pharden}) {
         if (me == 0) utils::sfread(FLERR, &a[i][j], sizeof(double), 1, fp, nullptr, error);
         MPI_Bcast(&a[i][j], 1, MPI_DOUBLE, 0, world);
         a[j][i] = a[i][j];
@@ -501,8 +509,9 @@ double PairMohrContact::pair_meff(int i, int j) const
 
 /* ----------------------------------------------------------------------
    |Fn| = Kn (overlap - delta_p), delta_p = 0 without crushing; with it
-   (header comment) elastic-perfectly plastic up to the lock: hist[3] holds
-   delta_p and grows (when update is set) so that |Fn| <= F_c
+   (header comment) elastic-plastic up to the lock: hist[3] holds delta_p
+   and grows (when update is set) so that |Fn| <= F_y(delta_p), the yield
+   force rising linearly from F_c to (1 + h) F_c at the lock
 ------------------------------------------------------------------------- */
 
 double PairMohrContact::normal_force(int itype, int jtype, double radi, double radj, double kn_c,
@@ -513,13 +522,14 @@ double PairMohrContact::normal_force(int itype, int jtype, double radi, double r
   const double crush = pcrush[itype][jtype];
   if (crush > 0.0) {
     const double fcrush = (pmode[itype][jtype] == MACRO) ? crush * radsum * radsum : crush;
+    const double dlock = plock[itype][jtype] * MIN(radi, radj);
+    const double slope = pharden[itype][jtype] * fcrush / dlock;    // dF_y / d delta_p
     double dplastic = hist[3];
-    if (kn_c * (overlap - dplastic) > fcrush) {
-      const double dlock = plock[itype][jtype] * MIN(radi, radj);
-      if (dplastic < dlock) {
-        dplastic = MIN(overlap - fcrush / kn_c, dlock);
-        if (update) hist[3] = dplastic;
-      }
+    if (dplastic < dlock && kn_c * (overlap - dplastic) > fcrush + slope * dplastic) {
+      // h = 0: delta - F_c / Kn, written so that the perfectly plastic law keeps its digits
+      const double dyield = (slope > 0.0) ? (kn_c * overlap - fcrush) / (kn_c + slope) : overlap - fcrush / kn_c;
+      dplastic = MIN(dyield, dlock);
+      if (update) hist[3] = dplastic;
     }
     delastic = MAX(0.0, overlap - dplastic);
   }
@@ -634,6 +644,7 @@ void *PairMohrContact::extract(const char *str, int &dim)
   if (strcmp(str, "mu_r") == 0) return (void *) pmur;
   if (strcmp(str, "crush") == 0) return (void *) pcrush;
   if (strcmp(str, "lock") == 0) return (void *) plock;
+  if (strcmp(str, "harden") == 0) return (void *) pharden;
   if (strcmp(str, "mode") == 0) return (void *) pmode;    // MohrCommon::MICRO or MACRO
   dim = 0;
   return nullptr;

@@ -46,6 +46,7 @@ class PairMohrContact : public PairGranHookeHistory {
   double **pmur;                  // rolling friction coefficient mu_r (0: none)
   double **pcrush;                // crushing force [N] or strength [Pa] (MACRO); 0: elastic
   double **plock;                 // largest plastic overlap / smaller radius
+  double **pharden;               // crush hardening h: the yield force is (1 + h) F_c at the lock
 
   static constexpr int NHISTORY = 4;    // shear spring (3), plastic overlap
   static constexpr int NSINGLE = 5;     // single(): Fs (3), |Fs|, delta_p

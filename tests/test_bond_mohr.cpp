@@ -469,6 +469,70 @@ TEST_F(BondMohrTest, CrushCapsContactForceAndKeepsPlasticOverlap)
   EXPECT_NEAR(fx(1), -KN * c2, 1e-9 * KN * c2);
 }
 
+// pair_coeff ... crush F_c lock harden h: the yield force rises linearly
+// from F_c to (1 + h) F_c at the lock (pair_mohr_contact.cpp's header):
+// loading to c, Kn (c - delta_p) = F_c (1 + h delta_p / delta_L) gives
+// delta_p = (Kn c - F_c) / (Kn + h F_c / delta_L), computed here by hand
+TEST_F(BondMohrTest, CrushHardensLinearlyToTheLock)
+{
+  const double fc = 50.0, lock = 0.01, h = 3.0;
+  const double dlock = lock * D / 2;      // 5e-5 m
+  const double slope = h * fc / dlock;    // dF_y / d delta_p = 3e6 N/m
+  commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off",
+            "comm_modify vel yes", "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1", "create_box 1 box",
+            "create_atoms 1 single 0 0 0", "create_atoms 1 single " + fmtd(D) + " 0 0",
+            "set type 1 diameter " + fmtd(D), "set type 1 density 2380", "pair_style mohr/contact",
+            "pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP) + " crush " + fmtd(fc) +
+                " " + fmtd(lock) + " harden " + fmtd(h),
+            "group two id 2", "timestep 1e-7"});
+  auto *ph = static_cast<double **>(lmp->force->pair->extract("harden", dim));
+  ASSERT_NE(ph, nullptr);
+  EXPECT_DOUBLE_EQ(ph[1][1], h);
+  double at = 0.0;
+  auto overlap_to = [&](double c) {
+    command("displace_atoms two move " + fmtd(at - c) + " 0 0 units box");
+    at = c;
+    command("run 1 post no");
+  };
+  // elastic below F_c, as without hardening
+  overlap_to(2e-7);
+  EXPECT_NEAR(fx(1), -KN * 2e-7, 1e-9 * KN * 2e-7);
+  // crushing: the force is the hardened yield force of the plastic overlap
+  const double c2 = 2e-5, dp2 = (KN * c2 - fc) / (KN + slope);
+  ASSERT_LT(dp2, dlock);
+  overlap_to(c2);
+  EXPECT_NEAR(fx(1), -(fc + slope * dp2), 1e-9 * fc);
+  EXPECT_NEAR(fx(1), -KN * (c2 - dp2), 1e-9 * fc) << "on the elastic line from delta_p";
+  EXPECT_GT(std::fabs(fx(1)), 1.5 * fc) << "above the perfectly plastic cap";
+  // unloading is elastic from delta_p, reloading meets the yield force where it left it
+  const double c3 = c2 - 3e-7;    // the elastic part of c2 is (F_c + slope dp2) / Kn = 7.1e-7 m
+  ASSERT_GT(c3, dp2);
+  overlap_to(c3);
+  EXPECT_NEAR(fx(1), -KN * (c3 - dp2), 1e-6 * fc);
+  overlap_to(c2);
+  EXPECT_NEAR(fx(1), -(fc + slope * dp2), 1e-6 * fc);
+  // the hardening survives a restart file (the coefficient and delta_p)
+  const std::string rfile = "harden_" + std::to_string(::getpid()) + ".restart";
+  commands({"write_restart " + rfile, "clear", "read_restart " + rfile, "group two id 2"});
+  std::remove(rfile.c_str());
+  ph = static_cast<double **>(lmp->force->pair->extract("harden", dim));
+  ASSERT_NE(ph, nullptr);
+  EXPECT_DOUBLE_EQ(ph[1][1], h);
+  command("run 1 post no");
+  EXPECT_NEAR(fx(1), -(fc + slope * dp2), 1e-6 * fc) << "after read_restart";
+  // further loading hardens further, and at the lock the yield force is (1 + h) F_c
+  const double c4 = 4e-5, dp4 = (KN * c4 - fc) / (KN + slope);
+  overlap_to(c4);
+  EXPECT_NEAR(fx(1), -(fc + slope * dp4), 1e-9 * fc);
+  const double cl = dlock + (1 + h) * fc / KN;    // delta_p reaches the lock exactly here
+  overlap_to(cl);
+  EXPECT_NEAR(fx(1), -(1 + h) * fc, 1e-6 * fc);
+  // past the lock the pair is elastic again: F = Kn (c - delta_L)
+  const double c5 = cl + 1e-5;
+  overlap_to(c5);
+  EXPECT_NEAR(fx(1), -KN * (c5 - dlock), 1e-6 * KN * (c5 - dlock));
+}
+
 // single() (compute pair/local) reads the contact history as compute()
 // does: after crushing to c2 and unloading to c3, then sliding one step in
 // y, it gives the force compute() put on atom 1 (normal fforce * del plus
@@ -595,6 +659,10 @@ TEST_F(BondMohrTest, BadInput)
   TEST_FAILURE("crush lock = 0 must lie in", command("pair_coeff * * micro 1 1 0.1 crush 1e6 0"));
   TEST_FAILURE("crush needs two values \\(sigma_c lock\\)", command("pair_coeff * * micro 1 1 0.1 crush 1e6"));
   TEST_FAILURE("unknown keyword 'crush'", command("bond_coeff 1 micro 1 1 1 1 0.1 crush 1e6 0.2"));
+  TEST_FAILURE("crush hardening h = -1 must be >= 0", command("pair_coeff * * micro 1 1 0.1 crush 1e6 0.2 harden -1"));
+  TEST_FAILURE("harden needs one value \\(h\\)", command("pair_coeff * * micro 1 1 0.1 crush 1e6 0.2 harden"));
+  TEST_FAILURE("harden 2 needs crush sigma_c lock", command("pair_coeff * * micro 1 1 0.1 harden 2"));
+  TEST_FAILURE("unknown keyword 'harden'", command("bond_coeff 1 micro 1 1 1 1 0.1 harden 2"));
   TEST_FAILURE("unknown keyword 'friction'", command("bond_coeff 1 micro 1 1 1 1 0.1 friction 0.5"));
   TEST_FAILURE("rate tau = -1 s must be >= 0", command("bond_coeff 1 micro 1 1 1 1 0.1 rate -1 0"));
   TEST_FAILURE("rate gmax = 0.5 must be > 1 \\(or 0: no cap\\)", command("bond_coeff 1 micro 1 1 1 1 0.1 rate 1e-6 0.5"));

@@ -6,6 +6,8 @@
 # response of the elastic specimen has the secant modulus of the same
 # specimen's uniaxial test within 10% (the load is carried by the platens, not
 # by the compliance of wall contacts, which made it 30x too soft before).
+# And triaxial.in's drop test counts only from drop_from on (a 200 MPa test
+# on the default flat cube ended after two samples without it).
 #   test_servo.sh <lmp> <decks-dir>
 set -euo pipefail
 lmp=$1 decks=$2
@@ -95,6 +97,25 @@ for np in 1 2; do
   echo "locked-in pressure of the cube's overlaps on $np rank(s): unlock no $pno Pa, unlock yes $pyes Pa"
   awk -v a="$pno" -v b="$pyes" 'BEGIN { exit !(a > 1e5 && b < 1e-12 * a) }' || { echo "FAIL: unlock did not remove the overlaps' pressure"; status=1; }
 done
+# the drop test counts from drop_from (0.002) on: under 200 MPa the
+# calibrated concrete's bonds break during the confinement and q starts as
+# noise about 0; on pack.in's default flat cube (fixed seeds) that ended the
+# test after two samples (q 0.26 MPa at 3.7e-5 strain) before the guard:
+# -var drop_from 0 still does, the default now reaches drop_from and the
+# broken packing's friction carries a q of tens of MPa
+"$lmp" -in "$decks/prep/pack.in" -var lx 0.07 -var ly 0.07 -var lz 0.07 -var faces flat -var out cube_d.data -screen none -log log_pack_d
+for df in 0 default; do
+  extra=(); [ $df = default ] || extra=(-var drop_from $df)
+  "$lmp" -in "$decks/calibration/triaxial.in" -var decks "$decks" -var data cube_d.data -var params "$decks/calibration/concrete_calibrated.params" \
+    -var pconf 200e6 -var strain_max 0.003 -var rate 0.05 "${extra[@]}" -var out drop_$df.csv -screen none -log log_drop_$df ||
+    { echo "FAIL: triaxial.in at 200 MPa (drop_from $df)"; tail -n 3 log_drop_$df; status=1; }
+done
+awk 'NR > 1 { e = $1 } END { printf "200 MPa, drop_from 0: stopped at strain %.3g (the early stop: below 1e-3)\n", e; exit !(e < 1e-3) }' drop_0.csv ||
+  { echo "FAIL: drop_from 0 no longer shows the early stop (the guard's check has lost its case)"; status=1; }
+awk 'NR > 1 { e = $1; if ($3 > q) q = $3 } END { printf "200 MPa, drop_from 0.002: last strain %.3g (limit >= 0.002), q peak %.4g MPa (limit > 10)\n", e, q / 1e6;
+     exit !(e >= 0.002 && q > 1e7) }' drop_default.csv || { echo "FAIL: the drop test stopped the 200 MPa test early"; status=1; }
+refuse "ERROR: triaxial.in: drop_from = -0.1 (axial strain) must not be negative" \
+  -in "$decks/calibration/triaxial.in" -var decks "$decks" -var data cube.data -var params "$decks/calibration/concrete_calibrated.params" -var drop_from -0.1
 refuse "ERROR: pack.in: faces = wavy (must be cut or flat)" \
   -in "$decks/prep/pack.in" -var lx 0.05 -var ly 0.05 -var lz 0.05 -var ncompact 100 -var nrelax 100 -var faces wavy -var out x.data
 refuse "ERROR: pack.in: faces flat needs shape box, not cylinder" \
