@@ -6,7 +6,8 @@
 # match the stored reference (tests/reference/uniaxial.txt, produced by these
 # commands) within 5%, and lie within 30% of the calibration targets
 # (E = 30 GPa, fc = 23 MPa); the file's shot rate law (c_shot_tau) does not
-# reach this deck's bonds.
+# reach this deck's bonds; the crushing keywords (c_crush, c_lock, c_harden)
+# reach pair_coeff and a hardening without crushing is refused.
 #   test_uniaxial.sh <lmp> <decks-dir> <reference>
 set -euo pipefail
 lmp=$1 decks=$2 ref=$3
@@ -67,4 +68,18 @@ grep -q '^pair_coeff .* rolling 0.3$' log_roll || { echo "FAIL: c_mur not passed
 mod_r=$("$(dirname "$lmp")/dem-stress-strain" rolling.csv | tail -n 1 | awk '{print $4 * 1e9}')
 awk -v a="$mod_r" -v b="$modulus_Pa" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d;
      printf "rolling 0.3: modulus %.4g Pa vs %.4g Pa (rel. diff %.4f, limit 0.01)\n", a, b, d; exit (d > 0.01) }' || status=1
+# the crushing keywords (-var c_crush, c_lock, c_harden) reach pair_coeff
+# through common/keywords.in, and a hardening without crushing is refused
+# with pair_coeff's message naming the value
+"$lmp" -in "$decks/calibration/uniaxial.in" -var decks "$decks" -var data cube.data -var c_crush 23e6 -var c_lock 0.1 \
+  -var c_harden 30 -var params "$decks/calibration/concrete_calibrated.params" -var image no -var nmax 10 \
+  -var out crush.csv -screen none -log log_crush || { echo "FAIL: uniaxial.in with c_crush/c_harden"; status=1; }
+grep -q '^pair_coeff .* crush 23e6 0.1 harden 30$' log_crush && echo "crushing keywords: $(grep '^pair_coeff' log_crush | tail -n 1)" ||
+  { echo "FAIL: c_crush/c_lock/c_harden did not reach pair_coeff: $(grep '^pair_coeff' log_crush | tail -n 1)"; status=1; }
+if "$lmp" -in "$decks/calibration/uniaxial.in" -var decks "$decks" -var data cube.data -var c_harden 2 \
+     -var params "$decks/calibration/concrete_calibrated.params" -var image no -var nmax 10 -var out harden.csv \
+     -screen none -log log_harden > out_harden 2>&1; then echo "FAIL: c_harden without c_crush was accepted"; status=1
+elif grep -q 'ERROR: Illegal pair_coeff mohr/contact: harden 2 needs crush sigma_c lock' log_harden out_harden; then
+  echo "refused: c_harden 2 without c_crush"
+else echo "FAIL: c_harden without c_crush: no message"; tail -n 3 log_harden; status=1; fi
 exit $status
