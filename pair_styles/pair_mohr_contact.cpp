@@ -522,14 +522,18 @@ double PairMohrContact::normal_force(int itype, int jtype, double radi, double r
   const double crush = pcrush[itype][jtype];
   if (crush > 0.0) {
     const double fcrush = (pmode[itype][jtype] == MACRO) ? crush * radsum * radsum : crush;
-    const double dlock = plock[itype][jtype] * MIN(radi, radj);
-    const double slope = pharden[itype][jtype] * fcrush / dlock;    // dF_y / d delta_p
     double dplastic = hist[3];
-    if (dplastic < dlock && kn_c * (overlap - dplastic) > fcrush + slope * dplastic) {
-      // h = 0: delta - F_c / Kn, written so that the perfectly plastic law keeps its digits
-      const double dyield = (slope > 0.0) ? (kn_c * overlap - fcrush) / (kn_c + slope) : overlap - fcrush / kn_c;
-      dplastic = MIN(dyield, dlock);
-      if (update) hist[3] = dplastic;
+    // F_y >= F_c: below F_c (most contacts, most steps) nothing else to do
+    if (kn_c * (overlap - dplastic) > fcrush) {
+      const double dlock = plock[itype][jtype] * MIN(radi, radj);
+      const double h = pharden[itype][jtype];
+      const double slope = (h > 0.0) ? h * fcrush / dlock : 0.0;    // dF_y / d delta_p
+      if (dplastic < dlock && kn_c * (overlap - dplastic) > fcrush + slope * dplastic) {
+        // h = 0: delta - F_c / Kn, written so that the perfectly plastic law keeps its digits
+        const double dyield = (h > 0.0) ? (kn_c * overlap - fcrush) / (kn_c + slope) : overlap - fcrush / kn_c;
+        dplastic = MIN(dyield, dlock);
+        if (update) hist[3] = dplastic;
+      }
     }
     delastic = MAX(0.0, overlap - dplastic);
   }
