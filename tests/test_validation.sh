@@ -52,6 +52,18 @@ done
 for f in "$full_pack" "$work/packs/sand_w0.06_h0.35_d0.006-0.01.data"; do
   [ -s "$f" ] || { echo "FAIL: no packing $f (packs: $(ls "$work/packs" | tr '\n' ' '))"; status=1; }
 done
+# a second random sample (-var salt 1) makes and uses its own packing
+# (_salt1), never the salt-0 file of the same target (which it silently
+# reused before session 24)
+mkdir -p salt1
+(cd salt1 && "$lmp" -in "$decks/validation/concrete.in" "${concrete[@]}" -var salt 1 -var packonly yes -screen none -log log.lammps) ||
+  { echo "FAIL: concrete.in -var salt 1 failed"; tail -n 5 salt1/log.lammps; status=1; }
+salt_pack="$work/packs/concrete_r0.16_h0.8_d0.02-0.03_rel_salt1.data"
+grep -q "making the packing .*_rel_salt1.data" salt1/log.lammps || { echo "FAIL: salt 1 did not make its own packing"; status=1; }
+[ -s "$salt_pack" ] || { echo "FAIL: no packing $salt_pack"; status=1; }
+if [ -s "$salt_pack" ] && cmp -s <(sed 1d "$salt_pack") <(sed 1d "$full_pack"); then
+  echo "FAIL: the salt-1 packing is the salt-0 one"; status=1
+fi
 grep -q '^pack: released for 8000 steps' concrete/log.lammps || { echo "FAIL: the concrete packing was not released by default"; status=1; }
 ! grep -q '^pack: released' sand/log.lammps || { echo "FAIL: release 0 released the sand packing"; status=1; }
 # the tiny sand shot settles under gravity (-var gravity): the held rim
