@@ -59,7 +59,7 @@ mkdir -p salt1
 (cd salt1 && "$lmp" -in "$decks/validation/concrete.in" "${concrete[@]}" -var salt 1 -var packonly yes -screen none -log log.lammps) ||
   { echo "FAIL: concrete.in -var salt 1 failed"; tail -n 5 salt1/log.lammps; status=1; }
 salt_pack="$work/packs/concrete_r0.16_h0.8_d0.02-0.03_rel_salt1.data"
-grep -q "making the packing .*_rel_salt1.data" salt1/log.lammps || { echo "FAIL: salt 1 did not make its own packing"; status=1; }
+grep -q "packing [^ ]*_rel_salt1.data" salt1/log.lammps || { echo "FAIL: salt 1 did not make its own packing"; status=1; }
 [ -s "$salt_pack" ] || { echo "FAIL: no packing $salt_pack"; status=1; }
 if [ -s "$salt_pack" ] && cmp -s <(sed 1d "$salt_pack") <(sed 1d "$full_pack"); then
   echo "FAIL: the salt-1 packing is the salt-0 one"; status=1
