@@ -14,11 +14,11 @@ and a held rim band of 1.5 dmax inside R (decks/common/target.in): a damage
 zone whose r99 reaches R - 1.5 dmax is cut by the rim (doc/validation.md,
 session 24).
 """
-import argparse, math, sys
+import argparse, bisect, math, sys
 
 
 def radii(path, ax, ay, ztop):
-    out, entries, cols = [], False, None
+    out, entries, cols, ix = [], False, None, None
     with open(path) as f:
         for line in f:
             if line.startswith('ITEM:'):
@@ -28,6 +28,7 @@ def radii(path, ax, ay, ztop):
                     missing = [c for c in ('x', 'y', 'z') if c not in cols]
                     if missing:
                         raise ValueError(f'{path}: ENTRIES has no column {missing[0]} ({" ".join(cols)})')
+                    ix = [cols.index(c) for c in ('x', 'y', 'z')]
                 continue
             if entries:
                 p = line.split()
@@ -35,7 +36,7 @@ def radii(path, ax, ay, ztop):
                     continue
                 if len(p) != len(cols):
                     raise ValueError(f'{path}: entry "{line.strip()}" has {len(p)} values, not {len(cols)}')
-                x, y, z = (float(p[cols.index(c)]) for c in ('x', 'y', 'z'))
+                x, y, z = (float(p[i]) for i in ix)
                 if ztop is None or z <= ztop:
                     out.append(math.hypot(x - ax, y - ay))
     if cols is None:
@@ -76,7 +77,7 @@ def main(argv):
         if not r:
             print(f'broken_radius: {path}: no broken bond at or below ztop', file=sys.stderr)
             return 1
-        counts = [sum(1 for v in r if e <= v < b) for e, b in zip(edges, edges[1:])]
+        counts = [bisect.bisect_left(r, b) - bisect.bisect_left(r, e) for e, b in zip(edges, edges[1:])]    # r sorted, [e, b)
         qs = ','.join(f'{quantile(r, q):.4f}' for q in (0.5, 0.9, 0.95, 0.99))
         rows.append(f'{path},{len(r)},{qs},' + ','.join(map(str, counts)))
     print('file,broken,r50_m,r90_m,r95_m,r99_m,' + ','.join(f'n_{e:g}-{b:g}' for e, b in zip(edges, edges[1:])))
