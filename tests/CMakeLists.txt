@@ -196,23 +196,26 @@ if(Python3_Interpreter_FOUND)
     ${CMAKE_SOURCE_DIR}/doc/data/runway/sweep52_design.csv no_such_runs.csv)
   set_tests_properties(runway_compare_paper_missing PROPERTIES PASS_REGULAR_EXPRESSION
     "compare_paper.py: error: no_such_runs.csv: ")
-  # the radial extent of a shot's broken bonds (decks/validation/broken_radius.py) on a
-  # hand-made dump: 10 bonds at r = 0.01 ... 0.10 m from the axis (0.3, 0.3) in two
-  # blocks and an ejected one above ztop (r 0.5 m): r50 = the 5th radius, r90 the 9th,
-  # r95 = r99 the 10th; 4 / 6 in the bins; without --ztop the 11th counts
-  set(_br ${CMAKE_SOURCE_DIR}/decks/validation/broken_radius.py)
-  set(_brd ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/broken_radius.dump)
-  add_test(NAME broken_radius COMMAND ${Python3_EXECUTABLE} ${_br} --axis 0.3,0.3 --ztop 1.5 --bins 0,0.045,0.2 ${_brd})
-  set_tests_properties(broken_radius PROPERTIES PASS_REGULAR_EXPRESSION
-    "file,broken,r50_m,r90_m,r95_m,r99_m,n_0-0.045,n_0.045-0.2\n[^\n]*broken_radius.dump,10,0.0500,0.0900,0.1000,0.1000,4,6\n")
-  add_test(NAME broken_radius_noztop COMMAND ${Python3_EXECUTABLE} ${_br} --axis 0.3,0.3 --bins 0,0.045,0.2,0.6 ${_brd})
-  set_tests_properties(broken_radius_noztop PROPERTIES PASS_REGULAR_EXPRESSION
-    "broken_radius.dump,11,0.0600,0.1000,0.5000,0.5000,4,6,1\n")
-  add_test(NAME broken_radius_bad COMMAND sh -c "\"$0\" \"$1\" --axis 0.3 \"$2\" 2>&1; \"$0\" \"$1\" --axis 0,0 --bins 0.2,0.1 \"$2\" 2>&1; \"$0\" \"$1\" --axis 0,0 \"$2\" no_such.dump 2>&1; t=$(mktemp); printf 'ITEM: ENTRIES time x y z\\n1 2 3\\n' > $t; \"$0\" \"$1\" --axis 0,0 $t 2>&1; echo rc=$?; rm -f $t"
-    ${Python3_EXECUTABLE} ${_br} ${_brd})
-  set_tests_properties(broken_radius_bad PROPERTIES PASS_REGULAR_EXPRESSION
-    "--axis 0.3: give X,Y \\(two numbers\\)(.|\n)*--bins 0.2,0.1: need at least two increasing radii(.|\n)*No such file or directory: 'no_such.dump'(.|\n)*: entry \"1 2 3\" has 3 values, not 4\nrc=1")
 endif()
+# dem-damage on the hand-made dump local (its library is unit-tested in
+# test_lammps_io): 10 bonds at r = 0.01 ... 0.10 m from the axis (0.3, 0.3) in
+# two frames and an ejected one above ztop (r 0.5 m): r50 = the 5th radius, r90
+# the 9th, r95 = r99 the 10th; 4 / 6 in the bins; without --ztop the 11th counts
+set(_dd ${CMAKE_BINARY_DIR}/dem-damage)
+set(_ddf ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/damage_broken.dump)
+add_test(NAME dem_damage COMMAND ${_dd} --axis 0.3,0.3 --ztop 1.5 --bins 0,0.045,0.2 ${_ddf})
+set_tests_properties(dem_damage PROPERTIES PASS_REGULAR_EXPRESSION
+  "file,broken,r50_m,r90_m,r95_m,r99_m,n_0-0.045,n_0.045-0.2\n[^\n]*damage_broken.dump,10,0.0500,0.0900,0.1000,0.1000,4,6\n")
+add_test(NAME dem_damage_noztop COMMAND ${_dd} --axis 0.3,0.3 --bins 0,0.045,0.2,0.6 ${_ddf})
+set_tests_properties(dem_damage_noztop PROPERTIES PASS_REGULAR_EXPRESSION
+  "damage_broken.dump,11,0.0600,0.1000,0.5000,0.5000,4,6,1\n")
+add_test(NAME dem_damage_bad COMMAND sh -c "\"$0\" --axis 0.3 \"$1\" 2>&1; \"$0\" --axis 0,0 --bins 0.2,0.1 \"$1\" 2>&1; \"$0\" --axis 0,0 --ztop 0.5 \"$1\" 2>&1; \"$0\" --axis 0,0 \"$1\" no_such.dump 2>&1; t=$(mktemp); printf 'ITEM: TIMESTEP\\n1\\nITEM: NUMBER OF ENTRIES\\n1\\nITEM: BOX BOUNDS mm mm mm\\n0 1\\n0 1\\n0 1\\nITEM: ENTRIES time x y z\\n1 2 3\\n' > $t; \"$0\" --axis 0,0 $t 2>&1; echo rc=$?; f=$(mktemp); echo mine > $f; \"$0\" --axis 0,0 -o $f \"$1\" 2>&1; cat $f; rm -f $t $f"
+  ${_dd} ${_ddf})
+set_tests_properties(dem_damage_bad PROPERTIES PASS_REGULAR_EXPRESSION
+  "--axis '0.3': give X,Y \\(two numbers(.|\n)*--bins '0.2,0.1': need at least two increasing radii(.|\n)*damage_broken.dump: no broken bond at or below --ztop 0.5 m\n(.|\n)*no_such.dump(.|\n)*:10: 3 values, expected 4\nrc=2\n(.|\n)*exists; not overwritten(.|\n)*mine\n$")
+add_test(NAME dem_damage_help COMMAND ${_dd} --help)
+set_tests_properties(dem_damage_help PROPERTIES PASS_REGULAR_EXPRESSION "--axis(.|\n)*--ztop(.|\n)*--bins")
+
 # dem-vdepth on the hand-made history (the interpolation itself is unit-tested
 # in lammps_io): 0.2 m lies halfway between (0.10, 180) and (0.30, 140) -> 160;
 # 0.35 m first reached at the 4th line (100; the rebound to 0.34 and back to

@@ -2,6 +2,7 @@
 // RESULT lines, a truncated log, fix ave/time files, dump custom files with
 // changing atom counts and columns in another order (plain and gzip), a
 // truncated dump, dump local entries.
+#include "damage.h"
 #include "lammps_io.h"
 #include "vdepth.h"
 
@@ -227,4 +228,59 @@ TEST(VelocityAtDepth, DepthList)
   EXPECT_NE(error_of([] { parse_depths("0.1,,0.2"); }).find("'' is not a number"), std::string::npos);
   EXPECT_NE(error_of([] { parse_depths(""); }).find("is not a number"), std::string::npos);
   EXPECT_NE(error_of([] { parse_depths("nan"); }).find("'nan' is not a number"), std::string::npos);
+}
+
+// dem-damage's library on a hand-made dump local (tests/fixtures/damage_broken.dump):
+// two frames, ten bonds at 0.01, 0.02, ..., 0.10 m from the axis (0.3, 0.3) at
+// z 0.9-1.0 and one ejected at r 0.5 m, z 1.6
+TEST(Damage, RadiiOverFramesAndTheTopFace)
+{
+  const auto frames = read_dump(fx("damage_broken.dump"));
+  ASSERT_EQ(frames.size(), 2u);
+  const auto r = broken_bond_radii(frames, "d", 0.3, 0.3, 1.5);
+  ASSERT_EQ(r.size(), 10u);
+  for (size_t k = 0; k < r.size(); k++) EXPECT_NEAR(r[k], 0.01 * (k + 1), 1e-12) << k;
+  const auto all = broken_bond_radii(frames, "d", 0.3, 0.3);
+  ASSERT_EQ(all.size(), 11u);
+  EXPECT_NEAR(all.back(), 0.5, 1e-12);
+  // quantile r[ceil(q n) - 1]: n = 10: q 0.5 -> r[4], 0.9 -> r[8], 0.95 and 0.99 -> r[9]
+  EXPECT_NEAR(radius_quantile(r, 0.5), 0.05, 1e-12);
+  EXPECT_NEAR(radius_quantile(r, 0.9), 0.09, 1e-12);
+  EXPECT_NEAR(radius_quantile(r, 0.95), 0.10, 1e-12);
+  EXPECT_NEAR(radius_quantile(r, 1.0), 0.10, 1e-12);
+  EXPECT_NEAR(radius_quantile(r, 0.01), 0.01, 1e-12);    // ceil(0.1) - 1 = 0
+  EXPECT_EQ(count_between(r, 0.0, 0.045), 4);
+  EXPECT_EQ(count_between(r, 0.045, 0.2), 6);
+  EXPECT_EQ(count_between(all, 0.2, 0.6), 1);
+  EXPECT_EQ(count_between(r, 0.2, 0.6), 0);
+}
+
+TEST(Damage, TableAndErrors)
+{
+  const auto frames = read_dump(fx("damage_broken.dump"));
+  const auto r = broken_bond_radii(frames, "d", 0.3, 0.3, 1.5);
+  EXPECT_EQ(damage_csv({"a,b"}, {r}, {0.0, 0.045, 0.2}),
+            "file,broken,r50_m,r90_m,r95_m,r99_m,n_0-0.045,n_0.045-0.2\n\"a,b\",10,0.0500,0.0900,0.1000,0.1000,4,6\n");
+  EXPECT_NE(error_of([&] { damage_csv({"a", "b"}, {r}, {0, 1}); }).find("2 names for 1 runs"), std::string::npos);
+  EXPECT_NE(error_of([&] { damage_csv({"empty.dump"}, {{}}, {0, 1}); }).find("empty.dump: no broken bond"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { radius_quantile(r, 0.0); }).find("fraction 0 not in (0, 1]"), std::string::npos);
+  EXPECT_NE(error_of([&] { radius_quantile({}, 0.5); }).find("no radii"), std::string::npos);
+  DumpFrame noz;
+  noz.columns = {"time", "x", "y"};
+  noz.rows = {{1, 0, 0}};
+  EXPECT_NE(error_of([&] { broken_bond_radii({noz}, "f.dump", 0, 0); }).find("f.dump: no column 'z' (have: time x y)"),
+            std::string::npos);
+  double ax = 0, ay = 0;
+  parse_axis("0.45, 0.6", ax, ay);
+  EXPECT_DOUBLE_EQ(ax, 0.45);
+  EXPECT_DOUBLE_EQ(ay, 0.6);
+  for (const char *bad : {"0.3", "0.3,0.3,1", "a,0", "0,inf", ""})
+    EXPECT_NE(error_of([&] { parse_axis(bad, ax, ay); }).find("give X,Y"), std::string::npos) << bad;
+  EXPECT_EQ(parse_bins("0,0.1,0.25"), (std::vector<double>{0.0, 0.1, 0.25}));
+  EXPECT_NE(error_of([] { parse_bins("0.2,0.1"); }).find("need at least two increasing radii >= 0"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { parse_bins("0.2"); }).find("at least two"), std::string::npos);
+  EXPECT_NE(error_of([] { parse_bins("-0.1,0.2"); }).find(">= 0"), std::string::npos);
+  EXPECT_NE(error_of([] { parse_bins("0,0.1x"); }).find("'0.1x' is not a number"), std::string::npos);
 }

@@ -137,4 +137,19 @@ std::string to_csv(const Table &t, int precision)
   return os.str();
 }
 
+std::string csv_field(const std::string &s)
+{
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string format_number(const char *format, double v)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
 }    // namespace runwaydem::post

@@ -47,6 +47,12 @@ bool file_exists(const std::string &path);
 void write_text_atomic(const std::string &path, const std::string &text, bool force);
 std::string to_csv(const Table &t, int precision = 10);
 
+// One CSV field: as it is, or quoted (quotes doubled) when it holds a comma,
+// a quote or a newline.
+std::string csv_field(const std::string &s);
+// A number through a printf format ("%.4f", "%g").
+std::string format_number(const char *format, double v);
+
 }    // namespace runwaydem::post
 
 #endif

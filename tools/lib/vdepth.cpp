@@ -41,22 +41,6 @@ double velocity_at_depth(const DepthHistory &h, double depth)
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-namespace {
-std::string csv_field(const std::string &s)
-{
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += (c == '"') ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-std::string fmt(const char *f, double v)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-}    // namespace
-
 std::vector<double> parse_depths(const std::string &spec)
 {
   std::vector<std::string> fields = split_fields(spec);
@@ -78,13 +62,13 @@ std::string vdepth_csv(const std::vector<std::string> &names, const std::vector<
   if (names.size() != runs.size())
     throw InputError(std::to_string(names.size()) + " names for " + std::to_string(runs.size()) + " runs");
   std::string out = "run,dop_m";
-  for (double d : depths) out += ",v_at_" + fmt("%g", d);
+  for (double d : depths) out += ",v_at_" + format_number("%g", d);
   out += "\n";
   for (size_t k = 0; k < runs.size(); k++) {
-    out += csv_field(names[k]) + "," + fmt("%.6g", runs[k].max_depth());
+    out += csv_field(names[k]) + "," + format_number("%.6g", runs[k].max_depth());
     for (double d : depths) {
       const double v = velocity_at_depth(runs[k], d);
-      out += "," + (std::isnan(v) ? std::string() : fmt("%.2f", v));
+      out += "," + (std::isnan(v) ? std::string() : format_number("%.2f", v));
     }
     out += "\n";
   }
@@ -139,20 +123,20 @@ std::string resistance_csv(const std::vector<std::string> &names, const std::vec
 {
   if (names.size() != runs.size())
     throw InputError(std::to_string(names.size()) + " names for " + std::to_string(runs.size()) + " runs");
-  if (!(mass > 0.0) || !std::isfinite(mass)) throw InputError("--mass " + fmt("%g", mass) + " kg must be positive");
+  if (!(mass > 0.0) || !std::isfinite(mass)) throw InputError("--mass " + format_number("%g", mass) + " kg must be positive");
   if (!(caliber > 0.0) || !std::isfinite(caliber))
-    throw InputError("--caliber " + fmt("%g", caliber) + " m must be positive");
+    throw InputError("--caliber " + format_number("%g", caliber) + " m must be positive");
   if (!(density > 0.0) || !std::isfinite(density))
-    throw InputError("--density " + fmt("%g", density) + " kg/m^3 must be positive");
+    throw InputError("--density " + format_number("%g", density) + " kg/m^3 must be positive");
   if (depths.size() < 2) throw InputError("--resistance needs at least two --depths (a window between each pair)");
   for (size_t w = 1; w < depths.size(); w++)
     if (!(depths[w] > depths[w - 1]))
-      throw InputError("--depths must increase for --resistance: " + fmt("%g", depths[w]) + " after " +
-                       fmt("%g", depths[w - 1]));
+      throw InputError("--depths must increase for --resistance: " + format_number("%g", depths[w]) + " after " +
+                       format_number("%g", depths[w - 1]));
   const double area = M_PI * caliber * caliber / 4.0;
   std::string out = "from_m,to_m,run,v_from_m_s,v_to_m_s,rho_v2_MPa,sigma_MPa,sigma_over_rho_v2,"
                     "fit_runs,fit_R_MPa,fit_N,fit_rms_MPa\n";
-  const auto cell = [](const char *f, double v) { return std::isnan(v) ? std::string() : fmt(f, v); };
+  const auto cell = [](const char *f, double v) { return std::isnan(v) ? std::string() : format_number(f, v); };
   for (size_t w = 1; w < depths.size(); w++) {
     std::vector<ResistancePoint> pts;
     std::vector<double> x, y;
@@ -168,7 +152,7 @@ std::string resistance_csv(const std::vector<std::string> &names, const std::vec
         cell("%.4g", f.nose_factor) + "," + cell("%.4g", f.rms / 1e6);
     for (size_t k = 0; k < runs.size(); k++) {
       const ResistancePoint &p = pts[k];
-      out += fmt("%g", p.from) + "," + fmt("%g", p.to) + "," + csv_field(names[k]) + "," +
+      out += format_number("%g", p.from) + "," + format_number("%g", p.to) + "," + csv_field(names[k]) + "," +
           cell("%.2f", p.v_from) + "," + cell("%.2f", p.v_to) + "," + cell("%.4g", p.dyn_pressure / 1e6) + "," +
           cell("%.4g", p.stress / 1e6) + "," + cell("%.4g", p.stress / p.dyn_pressure) + fit + "\n";
     }
