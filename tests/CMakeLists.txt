@@ -209,10 +209,10 @@ set_tests_properties(dem_damage PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME dem_damage_noztop COMMAND ${_dd} --axis 0.3,0.3 --bins 0,0.045,0.2,0.6 ${_ddf})
 set_tests_properties(dem_damage_noztop PROPERTIES PASS_REGULAR_EXPRESSION
   "damage_broken.dump,11,0.0600,0.1000,0.5000,0.5000,4,6,1\n")
-add_test(NAME dem_damage_bad COMMAND sh -c "\"$0\" --axis 0.3 \"$1\" 2>&1; \"$0\" --axis 0,0 --bins 0.2,0.1 \"$1\" 2>&1; \"$0\" --axis 0,0 --ztop 0.5 \"$1\" 2>&1; \"$0\" --axis 0,0 \"$1\" no_such.dump 2>&1; t=$(mktemp); printf 'ITEM: TIMESTEP\\n1\\nITEM: NUMBER OF ENTRIES\\n1\\nITEM: BOX BOUNDS mm mm mm\\n0 1\\n0 1\\n0 1\\nITEM: ENTRIES time x y z\\n1 2 3\\n' > $t; \"$0\" --axis 0,0 $t 2>&1; echo rc=$?; f=$(mktemp); echo mine > $f; \"$0\" --axis 0,0 -o $f \"$1\" 2>&1; cat $f; rm -f $t $f"
+add_test(NAME dem_damage_bad COMMAND sh -c "\"$0\" --axis 0.3 \"$1\" 2>&1; \"$0\" --axis 0,0 --bins 0.2,0.1 \"$1\" 2>&1; \"$0\" --axis 0,0 --ztop 0.5 \"$1\" 2>&1; \"$0\" --axis 0,0 --ztop nan \"$1\" 2>&1; \"$0\" --axis 0,0 \"$1\" no_such.dump 2>&1; t=$(mktemp); printf 'ITEM: TIMESTEP\\n1\\nITEM: NUMBER OF ENTRIES\\n1\\nITEM: BOX BOUNDS mm mm mm\\n0 1\\n0 1\\n0 1\\nITEM: ENTRIES time x y z\\n1 2 3\\n' > $t; \"$0\" --axis 0,0 $t 2>&1; echo rc=$?; f=$(mktemp); echo mine > $f; \"$0\" --axis 0,0 -o $f \"$1\" 2>&1; cat $f; rm -f $t $f"
   ${_dd} ${_ddf})
 set_tests_properties(dem_damage_bad PROPERTIES PASS_REGULAR_EXPRESSION
-  "--axis '0.3': give X,Y \\(two numbers(.|\n)*--bins '0.2,0.1': need at least two increasing radii(.|\n)*damage_broken.dump: no broken bond at or below --ztop 0.5 m\n(.|\n)*no_such.dump(.|\n)*:10: 3 values, expected 4\nrc=2\n(.|\n)*exists; not overwritten(.|\n)*mine\n$")
+  "--axis '0.3': give X,Y \\(two numbers(.|\n)*--bins '0.2,0.1': need at least two increasing radii(.|\n)*damage_broken.dump: no broken bond at or below --ztop 0.5 m\ndem-damage: error: --ztop is not a number\n(.|\n)*no_such.dump(.|\n)*:10: 3 values, expected 4\nrc=2\n(.|\n)*exists; not overwritten(.|\n)*mine\n$")
 add_test(NAME dem_damage_help COMMAND ${_dd} --help)
 set_tests_properties(dem_damage_help PROPERTIES PASS_REGULAR_EXPRESSION "--axis(.|\n)*--ztop(.|\n)*--bins")
 
