@@ -213,6 +213,10 @@ add_test(NAME dem_damage_bad COMMAND sh -c "\"$0\" --axis 0.3 \"$1\" 2>&1; \"$0\
   ${_dd} ${_ddf})
 set_tests_properties(dem_damage_bad PROPERTIES PASS_REGULAR_EXPRESSION
   "--axis '0.3': give X,Y \\(two numbers(.|\n)*--bins '0.2,0.1': need at least two increasing radii(.|\n)*damage_broken.dump: no broken bond at or below --ztop 0.5 m\ndem-damage: error: --ztop is not a number\n(.|\n)*no_such.dump(.|\n)*:10: 3 values, expected 4\nrc=2\n(.|\n)*exists; not overwritten(.|\n)*mine\n$")
+add_test(NAME dem_damage_names COMMAND sh -c "\"$0\" --axis 0.3,0.3 --ztop 1.5 --bins 0,0.2 --name 'a,b' --name plain \"$1\" \"$1\" 2>/dev/null; \"$0\" --axis 0.3,0.3 --name one \"$1\" \"$1\" 2>&1; echo rc=$?"
+  ${_dd} ${_ddf})
+set_tests_properties(dem_damage_names PROPERTIES PASS_REGULAR_EXPRESSION
+  "^file,broken,r50_m,r90_m,r95_m,r99_m,n_0-0.2\n\"a,b\",10,0.0500,0.0900,0.1000,0.1000,10\nplain,10,0.0500,0.0900,0.1000,0.1000,10\n(.|\n)*--name given 1 times for 2 files \\(give none or one per file\\)\nrc=2\n$")
 add_test(NAME dem_damage_help COMMAND ${_dd} --help)
 set_tests_properties(dem_damage_help PROPERTIES PASS_REGULAR_EXPRESSION "--axis(.|\n)*--ztop(.|\n)*--bins")
 
