@@ -266,6 +266,13 @@ TEST(Damage, TableAndErrors)
             std::string::npos);
   EXPECT_NE(error_of([&] { radius_quantile(r, 0.0); }).find("fraction 0 not in (0, 1]"), std::string::npos);
   EXPECT_NE(error_of([&] { radius_quantile({}, 0.5); }).find("no radii"), std::string::npos);
+  EXPECT_NE(error_of([&] { broken_bond_radii(frames, "d.dump", 0.3, 0.3, 0.5); })
+                .find("d.dump: no broken bond at or below --ztop 0.5 m"),
+            std::string::npos);
+  EXPECT_EQ(file_labels({}, {"f1", "f2"}), (std::vector<std::string>{"f1", "f2"}));
+  EXPECT_EQ(file_labels({"a", "b"}, {"f1", "f2"}), (std::vector<std::string>{"a", "b"}));
+  EXPECT_NE(error_of([] { file_labels({"a"}, {"f1", "f2"}); }).find("--name given 1 times for 2 files"),
+            std::string::npos);
   DumpFrame noz;
   noz.columns = {"time", "x", "y"};
   noz.rows = {{1, 0, 0}};

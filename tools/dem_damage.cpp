@@ -37,17 +37,11 @@ int main(int argc, char **argv)
     parse_axis(axis_spec, ax, ay);
     const std::vector<double> edges = parse_bins(bins_spec);
     if (std::isnan(ztop)) throw InputError("--ztop is not a number");
-    if (!names.empty() && names.size() != files.size())
-      throw InputError("--name given " + std::to_string(names.size()) + " times for " +
-                       std::to_string(files.size()) + " files (give none or one per file)");
-    if (names.empty()) names = files;
+    names = file_labels(names, files);
     std::vector<std::vector<double>> radii;    // every file read before anything is written
     for (const auto &f : files) {
       std::cerr << "dem-damage: reading " << f << "\n";
       radii.push_back(broken_bond_radii(read_dump(f), f, ax, ay, ztop));
-      if (radii.back().empty())
-        throw InputError(f + ": no broken bond" +
-                         (std::isinf(ztop) ? std::string() : " at or below --ztop " + format_number("%g", ztop) + " m"));
     }
     const std::string csv = damage_csv(names, radii, edges);
     if (out.empty())

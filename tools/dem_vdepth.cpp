@@ -37,12 +37,9 @@ int main(int argc, char **argv)
   CLI11_PARSE(app, argc, argv);
   try {
     const std::vector<double> depths = parse_depths(depth_spec);
-    if (!names.empty() && names.size() != files.size())
-      throw InputError("--name given " + std::to_string(names.size()) + " times for " +
-                       std::to_string(files.size()) + " files (give none or one per file)");
+    names = file_labels(names, files);
     for (const char *opt : {"--mass", "--caliber", "--density"})
       if (resistance && app.count(opt) == 0) throw InputError("--resistance needs " + std::string(opt));
-    if (names.empty()) names = files;
     std::vector<DepthHistory> runs;    // every file read before anything is written
     for (const auto &f : files) runs.push_back(read_depth_history(f, depth_col, vel_col));
     const std::string csv = resistance ? resistance_csv(names, runs, depths, mass, caliber, density)

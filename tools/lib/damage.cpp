@@ -16,6 +16,9 @@ std::vector<double> broken_bond_radii(const std::vector<DumpFrame> &frames, cons
     for (const auto &row : fr.rows)
       if (row[cz] <= ztop) r.push_back(std::hypot(row[cx] - ax, row[cy] - ay));
   }
+  if (r.empty())
+    throw InputError(source + ": no broken bond" +
+                     (std::isinf(ztop) ? std::string() : " at or below --ztop " + format_number("%g", ztop) + " m"));
   std::sort(r.begin(), r.end());
   return r;
 }

@@ -17,7 +17,8 @@ namespace runwaydem::post {
 // The broken bonds' distances sqrt((x - ax)^2 + (y - ay)^2) from the axis
 // (ax, ay), over every frame, of the bonds with z <= ztop (ejecta above the
 // top face left out; +inf keeps all), sorted ascending. A frame without an
-// x, y or z column raises InputError naming source and the columns.
+// x, y or z column, or no bond kept at all, raises InputError naming source
+// (and the columns, or ztop).
 std::vector<double> broken_bond_radii(const std::vector<DumpFrame> &frames, const std::string &source, double ax,
                                       double ay, double ztop = std::numeric_limits<double>::infinity());
 

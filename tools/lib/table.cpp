@@ -137,6 +137,15 @@ std::string to_csv(const Table &t, int precision)
   return os.str();
 }
 
+std::vector<std::string> file_labels(const std::vector<std::string> &names, const std::vector<std::string> &files)
+{
+  if (names.empty()) return files;
+  if (names.size() != files.size())
+    throw InputError("--name given " + std::to_string(names.size()) + " times for " + std::to_string(files.size()) +
+                     " files (give none or one per file)");
+  return names;
+}
+
 std::string csv_field(const std::string &s)
 {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;

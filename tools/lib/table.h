@@ -47,6 +47,11 @@ bool file_exists(const std::string &path);
 void write_text_atomic(const std::string &path, const std::string &text, bool force);
 std::string to_csv(const Table &t, int precision = 10);
 
+// The label of each input file of a tool: names (its --name options), one per
+// file, or the file names themselves when none was given; any other count
+// raises InputError naming both counts.
+std::vector<std::string> file_labels(const std::vector<std::string> &names, const std::vector<std::string> &files);
+
 // One CSV field: as it is, or quoted (quotes doubled) when it holds a comma,
 // a quote or a newline.
 std::string csv_field(const std::string &s);
