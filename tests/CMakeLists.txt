@@ -160,7 +160,8 @@ foreach(case
     "truncated|${_runs}/run_truncated|run_truncated/log.lammps: truncated: the thermo block starting at line 4"
     "noresult|${_runs}/run_noresult|run_noresult/log.lammps: no RESULT line"
     "missing|${_runs}/run_missing|run_missing: no log.lammps"
-    "bad_column|--decel-column f_x[8] ${_runs}/run_a|deceleration.txt: no column 'f_x\\[8\\]'")
+    "bad_column|--decel-column f_x[8] ${_runs}/run_a|deceleration.txt: no column 'f_x\\[8\\]'"
+    "bad_smooth|--decel-smooth -0.5 ${_runs}/run_a|--decel-smooth -0.5 ms: the window must be >= 0")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 args)

@@ -2,6 +2,7 @@
 // RESULT lines, a truncated log, fix ave/time files, dump custom files with
 // changing atom counts and columns in another order (plain and gzip), a
 // truncated dump, dump local entries.
+#include "collect.h"
 #include "damage.h"
 #include "lammps_io.h"
 #include "vdepth.h"
@@ -290,4 +291,27 @@ TEST(Damage, TableAndErrors)
   EXPECT_NE(error_of([] { parse_bins("0.2"); }).find("at least two"), std::string::npos);
   EXPECT_NE(error_of([] { parse_bins("-0.1,0.2"); }).find(">= 0"), std::string::npos);
   EXPECT_NE(error_of([] { parse_bins("0,0.1x"); }).find("'0.1x' is not a number"), std::string::npos);
+}
+
+TEST(MovingAverage, CentredBoxByHand)
+{
+  // samples every 1 ms (the last one 2.5 ms after its neighbour); window 2.2 ms:
+  // each sample averages those within 1.1 ms of it
+  const std::vector<double> t = {0, 1e-3, 2e-3, 3e-3, 5.5e-3}, y = {0, 6, 3, 9, 100};
+  const auto a = moving_average(t, y, 2.2e-3);
+  ASSERT_EQ(a.size(), 5u);
+  EXPECT_DOUBLE_EQ(a[0], 3.0);            // (0 + 6) / 2: the window shrinks at the start
+  EXPECT_DOUBLE_EQ(a[1], 3.0);            // (0 + 6 + 3) / 3
+  EXPECT_DOUBLE_EQ(a[2], 6.0);            // (6 + 3 + 9) / 3
+  EXPECT_DOUBLE_EQ(a[3], 6.0);            // (3 + 9) / 2: 5.5 ms is 2.5 ms away
+  EXPECT_DOUBLE_EQ(a[4], 100.0);          // alone in its window
+  EXPECT_EQ(moving_average(t, y, 0.0), y);    // window 0: unchanged
+  // a window wider than the series is its mean everywhere
+  for (double v : moving_average(t, y, 1.0)) EXPECT_DOUBLE_EQ(v, 118.0 / 5);
+  // a constant stays constant, a straight line stays straight inside the series
+  std::vector<double> tl(200), yl(200);
+  for (int k = 0; k < 200; k++) tl[k] = 1e-5 * k, yl[k] = 3.0 + 2e4 * tl[k];
+  const auto al = moving_average(tl, yl, 1.01e-4);    // 11 samples a window
+  for (int k = 5; k < 195; k++) EXPECT_NEAR(al[k], yl[k], 1e-9) << k;
+  EXPECT_NEAR(al[0], 3.0 + 2e4 * 2.5e-5, 1e-9);    // samples 0-5 at the start: the line at 2.5e-5 s
 }

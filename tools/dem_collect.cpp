@@ -31,10 +31,19 @@ int main(int argc, char **argv)
   app.add_option("--crh", opt.crh, "ogive CRH for the analytic band")->check(CLI::Range(0.5, 100.0))->capture_default_str();
   app.add_option("--fc", opt.fc, "concrete strength for the analytic band [Pa]")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--decel-png", decel_png, "PNG: deceleration [G] vs time of every run");
+  double window_ms = 0.0;
+  app.add_option("--decel-smooth", window_ms,
+                 "centred moving average of the --decel-png curves [ms] (0: raw samples; the CSV's peak is never filtered)")
+      ->capture_default_str();
   app.add_option("--dop-png", dop_png, "PNG: DOP vs striking velocity per mass and slab thickness");
   app.add_flag("--force", force, "overwrite --out");
   app.add_flag("--quiet", quiet, "no progress messages");
   CLI11_PARSE(app, argc, argv);
+  if (!(window_ms >= 0.0)) {
+    std::cerr << "dem-collect: error: --decel-smooth " << window_ms << " ms: the window must be >= 0\n";
+    return 2;
+  }
+  opt.decel_window = window_ms * 1e-3;
 
   try {
     std::vector<std::string> all;

@@ -8,6 +8,7 @@
 #include <map>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -117,6 +118,35 @@ std::string dataset_csv(const std::vector<RunRow> &rows)
   return os.str();
 }
 
+std::vector<double> moving_average(const std::vector<double> &t, const std::vector<double> &y, double window)
+{
+  auto num = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", x);
+    return std::string(b);
+  };
+  if (!(window >= 0.0)) throw InputError("moving average window " + num(window) + " must be >= 0");
+  if (t.size() != y.size())
+    throw InputError("moving average: " + std::to_string(t.size()) + " times but " + std::to_string(y.size()) +
+                     " values");
+  for (size_t k = 1; k < t.size(); k++)
+    if (t[k] < t[k - 1])
+      throw InputError("moving average: time decreases at sample " + std::to_string(k) + " (" + num(t[k - 1]) + " then " +
+                       num(t[k]) + ")");
+  if (window == 0.0) return y;
+  // two pointers over the sorted times, a running sum over [lo, hi)
+  std::vector<double> out(y.size());
+  size_t lo = 0, hi = 0;
+  double sum = 0.0;
+  const double h = 0.5 * window;
+  for (size_t i = 0; i < t.size(); i++) {
+    while (hi < t.size() && t[hi] <= t[i] + h) sum += y[hi++];
+    while (t[lo] < t[i] - h) sum -= y[lo++];
+    out[i] = sum / static_cast<double>(hi - lo);
+  }
+  return out;
+}
+
 namespace {
 std::string label(const RunRow &r)
 {
@@ -141,7 +171,7 @@ bool plot_decelerations(const std::vector<RunRow> &rows, const CollectOptions &o
     const std::string path = r.dir + "/" + opt.deceleration;
     if (!file_exists(path)) continue;
     const Table t = read_time_series(path);
-    const auto tt = t.values(time_column), g = t.values(opt.decel_column);
+    const auto tt = t.values(time_column), g = moving_average(tt, t.values(opt.decel_column), opt.decel_window);
     data << "$d" << n << " << EOD\n";
     for (size_t k = 0; k < tt.size(); k++) data << tt[k] * 1e3 << " " << g[k] << "\n";
     data << "EOD\n";
@@ -151,7 +181,10 @@ bool plot_decelerations(const std::vector<RunRow> &rows, const CollectOptions &o
     n++;
   }
   if (n == 0) throw InputError("no run folder has a " + opt.deceleration + " to plot");
-  return gnuplot(data.str() + "set grid\nset key top right\nset xlabel 'time [ms]'\nset ylabel 'deceleration [G]'\n" +
+  char ylabel[96] = "deceleration [G]";
+  if (opt.decel_window > 0.0)
+    std::snprintf(ylabel, sizeof ylabel, "deceleration [G], %g ms moving average", opt.decel_window * 1e3);
+  return gnuplot(data.str() + "set grid\nset key top right\nset xlabel 'time [ms]'\nset ylabel '" + ylabel + "'\n" +
                      plot.str() + "\n",
                  png);
 }

@@ -25,7 +25,17 @@ struct CollectOptions {
   // the analytic sanity band written beside every run (ndrc_dop_m,
   // forrestal_dop_m, young_dop_m: semi-infinite concrete, analytic.h)
   double caliber = 0.076, crh = 3.0, fc = 23e6, rho = 2380.0;
+  // the deceleration plot's centred moving average [s] (0: the raw samples);
+  // the data set's peak_deceleration_G is never filtered
+  double decel_window = 0.0;
 };
+
+// Centred moving average of y(t): sample i becomes the mean of the samples j
+// with |t_j - t_i| <= window / 2 (a box filter, the simplest stand-in for an
+// accelerometer's low-pass; the window shrinks to what exists at the ends).
+// t must not decrease; window 0 returns y unchanged. InputError on a negative
+// window, sizes that differ or a decreasing t.
+std::vector<double> moving_average(const std::vector<double> &t, const std::vector<double> &y, double window);
 
 // the data set's columns, in order
 const std::vector<std::string> &dataset_columns();
