@@ -154,6 +154,13 @@ set(_runs ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/runs)
 add_test(NAME dem_collect_rows COMMAND ${_dc} --quiet ${_runs}/run_a ${_runs}/run_b)
 set_tests_properties(dem_collect_rows PROPERTIES PASS_REGULAR_EXPRESSION
   "run,mass_kg,striking_velocity_m_s,slab_thickness_m,dop_m,residual_velocity_m_s,peak_deceleration_G,broken_tension,broken_shear,com_depth_m,perforated,bottomed,ndrc_dop_m,forrestal_dop_m,young_dop_m,crater\n[^\n]*run_a,13,250,0.3,0.41,120.5,3500.25,nan,nan,nan,nan,nan,0.327[0-9]*,0.330[0-9]*,0.565[0-9]*,bulge\n[^\n]*run_b,9,200,0.4,0.27,nan,nan,2,1,nan,nan,nan,0.192[0-9]*,0.190[0-9]*,0.319[0-9]*,hidden")
+# the plotted curve of run_a with a 7 us moving average (3.5 us either side):
+# t = 0: (0 + 120.5) / 2; 3 us: (0 + 120.5 + 3500.25) / 3; 6 us: (120.5 +
+# 3500.25 + 2800) / 3; 9 us: (3500.25 + 2800) / 2
+add_test(NAME dem_collect_decel_csv COMMAND sh -c "\"$0\" --quiet --force --decel-smooth 0.007 --decel-csv \"$2/decel_a.csv\" -o \"$2/rows_a.csv\" \"$1\" && cat \"$2/decel_a.csv\""
+  ${_dc} ${_runs}/run_a ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(dem_collect_decel_csv PROPERTIES PASS_REGULAR_EXPRESSION
+  "^run,time_ms,deceleration_G\n[^\n]*run_a,0,60.25\n[^\n]*run_a,0.003,1206.916667\n[^\n]*run_a,0.006,2140.25\n[^\n]*run_a,0.009,3150.125\n$")
 add_test(NAME dem_collect_help COMMAND ${_dc} --help)
 set_tests_properties(dem_collect_help PROPERTIES PASS_REGULAR_EXPRESSION "one CSV row per run folder")
 foreach(case

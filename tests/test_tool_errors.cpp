@@ -18,6 +18,7 @@
 #include <functional>
 #include <regex>
 #include <string>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -63,6 +64,22 @@ TEST_F(ToolErrors, Table)
   expect_error([&] { t.numeric_column("b"); }, "column 'b' is not numeric \\(line 2: 'x'\\)");
   expect_error([&] { t.column("c"); }, "no column 'c' \\(columns: a, b\\)");
   expect_error([&] { write_text_atomic(dir + "/no/such/dir/out.csv", "x", false); }, "out.csv: cannot write");
+  // a pipe (like /dev/null or /dev/stdout, not a regular file) is written in
+  // place, not replaced by the temporary, forced or not; the test holds the
+  // pipe's read end open so that the writes do not block
+  const std::string fifo = dir + "/pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const int rd = ::open(fifo.c_str(), O_RDWR | O_NONBLOCK);
+  ASSERT_GE(rd, 0);
+  write_text_atomic(fifo, "ab", false);
+  write_text_atomic(fifo, "cd", true);
+  char got[8] = {};
+  EXPECT_EQ(::read(rd, got, sizeof got), 4);
+  EXPECT_STREQ(got, "abcd");
+  ::close(rd);
+  struct stat st {};
+  ASSERT_EQ(::stat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode)) << fifo << " was replaced by a regular file";
 }
 
 TEST_F(ToolErrors, LogAndTimeSeries)

@@ -33,8 +33,10 @@ int main(int argc, char **argv)
   app.add_option("--decel-png", decel_png, "PNG: deceleration [G] vs time of every run");
   double window_ms = 0.0;
   app.add_option("--decel-smooth", window_ms,
-                 "centred moving average of the --decel-png curves [ms] (0: raw samples; the CSV's peak is never filtered)")
+                 "centred moving average of the --decel-png / --decel-csv curves [ms] (0: raw samples; the data set's peak is never filtered)")
       ->capture_default_str();
+  std::string decel_csv;
+  app.add_option("--decel-csv", decel_csv, "CSV of the plotted deceleration curves (run,time_ms,deceleration_G)");
   app.add_option("--dop-png", dop_png, "PNG: DOP vs striking velocity per mass and slab thickness");
   app.add_flag("--force", force, "overwrite --out");
   app.add_flag("--quiet", quiet, "no progress messages");
@@ -65,8 +67,15 @@ int main(int argc, char **argv)
       write_text_atomic(out, csv, force);
       if (!quiet) std::cerr << "dem-collect: " << rows.size() << " runs written to " << out << "\n";
     }
-    if (!decel_png.empty() && plot_decelerations(rows, opt, decel_png) && !quiet)
-      std::cerr << "dem-collect: " << decel_png << "\n";
+    if (!decel_png.empty() || !decel_csv.empty()) {
+      const auto curves = deceleration_curves(rows, opt);
+      if (!decel_csv.empty()) {
+        write_text_atomic(decel_csv, deceleration_csv(curves), force);
+        if (!quiet) std::cerr << "dem-collect: " << decel_csv << "\n";
+      }
+      if (!decel_png.empty() && plot_decelerations(curves, opt, decel_png) && !quiet)
+        std::cerr << "dem-collect: " << decel_png << "\n";
+    }
     if (!dop_png.empty() && plot_dop_velocity(rows, dop_png) && !quiet) std::cerr << "dem-collect: " << dop_png << "\n";
   } catch (const InputError &e) {
     std::cerr << "dem-collect: error: " << e.what() << "\n";

@@ -156,31 +156,60 @@ std::string label(const RunRow &r)
 }
 }    // namespace
 
-bool plot_decelerations(const std::vector<RunRow> &rows, const CollectOptions &opt, const std::string &png,
-                        const std::string &time_column)
+std::vector<DecelCurve> deceleration_curves(const std::vector<RunRow> &rows, const CollectOptions &opt,
+                                            const std::string &time_column)
 {
-  std::ostringstream data, plot;
+  std::vector<DecelCurve> curves;
   // runs that differ in nothing the label shows (e.g. the target radius) get
   // their folder name added
   std::map<std::string, int> seen;
   for (const auto &r : rows) seen[label(r)]++;
-  int n = 0;
   for (const auto &r : rows) {
-    std::string title = label(r);
-    if (seen[title] > 1) title += " (" + std::filesystem::path(r.dir).filename().string() + ")";
     const std::string path = r.dir + "/" + opt.deceleration;
     if (!file_exists(path)) continue;
+    DecelCurve c;
+    c.dir = r.dir;
+    c.title = label(r);
+    if (seen[c.title] > 1) c.title += " (" + std::filesystem::path(r.dir).filename().string() + ")";
     const Table t = read_time_series(path);
-    const auto tt = t.values(time_column), g = moving_average(tt, t.values(opt.decel_column), opt.decel_window);
+    c.t = t.values(time_column);
+    c.g = moving_average(c.t, t.values(opt.decel_column), opt.decel_window);
+    curves.push_back(std::move(c));
+  }
+  if (curves.empty()) throw InputError("no run folder has a " + opt.deceleration + " to plot");
+  return curves;
+}
+
+std::string deceleration_csv(const std::vector<DecelCurve> &curves)
+{
+  std::ostringstream os;
+  os.precision(10);
+  os << "run,time_ms,deceleration_G\n";
+  for (const auto &c : curves)
+    for (size_t k = 0; k < c.t.size(); k++) os << c.dir << "," << c.t[k] * 1e3 << "," << c.g[k] << "\n";
+  return os.str();
+}
+
+bool plot_decelerations(const std::vector<RunRow> &rows, const CollectOptions &opt, const std::string &png,
+                        const std::string &time_column)
+{
+  return plot_decelerations(deceleration_curves(rows, opt, time_column), opt, png);
+}
+
+bool plot_decelerations(const std::vector<DecelCurve> &curves, const CollectOptions &opt, const std::string &png)
+{
+  std::ostringstream data, plot;
+  int n = 0;
+  for (const auto &c : curves) {
     data << "$d" << n << " << EOD\n";
-    for (size_t k = 0; k < tt.size(); k++) data << tt[k] * 1e3 << " " << g[k] << "\n";
+    for (size_t k = 0; k < c.t.size(); k++) data << c.t[k] * 1e3 << " " << c.g[k] << "\n";
     data << "EOD\n";
     // gnuplot cycles eight colours: the next eight curves are dashed
-    plot << (n ? ", " : "plot ") << "$d" << n << " using 1:2 with lines lw 2 dt " << n / 8 + 1 << " title '" << title
-         << "'";
+    plot << (n ? ", " : "plot ") << "$d" << n << " using 1:2 with lines lw 2 dt " << n / 8 + 1 << " title '"
+         << c.title << "'";
     n++;
   }
-  if (n == 0) throw InputError("no run folder has a " + opt.deceleration + " to plot");
+  if (n == 0) throw InputError("no deceleration curve to plot");
   char ylabel[96] = "deceleration [G]";
   if (opt.decel_window > 0.0)
     std::snprintf(ylabel, sizeof ylabel, "deceleration [G], %g ms moving average", opt.decel_window * 1e3);

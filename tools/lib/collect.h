@@ -55,6 +55,19 @@ std::string dataset_csv(const std::vector<RunRow> &rows);
 // Return false when gnuplot failed (the data are never lost for a plot).
 bool plot_decelerations(const std::vector<RunRow> &rows, const CollectOptions &opt, const std::string &png,
                         const std::string &time_column = "f_shot[1]");
+
+// The deceleration curves of those runs as plotted: time [s] and deceleration
+// [G] after opt.decel_window's moving average, titled as in the plot.
+// InputError when no run has a deceleration file.
+struct DecelCurve {
+  std::string dir, title;
+  std::vector<double> t, g;
+};
+std::vector<DecelCurve> deceleration_curves(const std::vector<RunRow> &rows, const CollectOptions &opt,
+                                            const std::string &time_column = "f_shot[1]");
+// CSV run,time_ms,deceleration_G (one line a sample, the curves one after another)
+std::string deceleration_csv(const std::vector<DecelCurve> &curves);
+bool plot_decelerations(const std::vector<DecelCurve> &curves, const CollectOptions &opt, const std::string &png);
 bool plot_dop_velocity(const std::vector<RunRow> &rows, const std::string &png);
 
 }    // namespace runwaydem::post

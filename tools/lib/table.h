@@ -43,7 +43,8 @@ std::vector<std::string> split_fields(const std::string &line);
 bool file_exists(const std::string &path);
 
 // Write through a temporary file and rename; refuses to replace an existing
-// file unless force is set.
+// file unless force is set. A path that exists and is not a regular file
+// (/dev/null, /dev/stdout, a named pipe) is written in place, never replaced.
 void write_text_atomic(const std::string &path, const std::string &text, bool force);
 std::string to_csv(const Table &t, int precision = 10);
 
