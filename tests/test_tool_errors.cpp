@@ -127,6 +127,8 @@ TEST_F(ToolErrors, Collector)
   const auto row = collect_run(run("r4", ok + " dop_m=0.5"), opt);
   expect_error([&] { plot_decelerations({row}, opt, dir + "/d.png"); }, "no run folder has a deceleration.txt to plot");
   expect_error([&] { plot_dop_velocity({}, dir + "/d.png"); }, "no runs to plot");
+  expect_error([&] { plot_decelerations(std::vector<DecelCurve>{}, opt, dir + "/d.png"); },
+               "no deceleration curve to plot");
   expect_error([] { moving_average({0, 1}, {0, 1}, -1e-3); }, "moving average window -0.001 must be >= 0");
   expect_error([] { moving_average({0, 1, 2}, {0, 1}, 1e-3); }, "moving average: 3 times but 2 values");
   expect_error([] { moving_average({0, 2, 1}, {0, 1, 2}, 1e-3); },
