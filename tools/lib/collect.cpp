@@ -120,19 +120,14 @@ std::string dataset_csv(const std::vector<RunRow> &rows)
 
 std::vector<double> moving_average(const std::vector<double> &t, const std::vector<double> &y, double window)
 {
-  auto num = [](double x) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%g", x);
-    return std::string(b);
-  };
-  if (!(window >= 0.0)) throw InputError("moving average window " + num(window) + " must be >= 0");
+  if (!(window >= 0.0)) throw InputError("moving average window " + format_number("%g", window) + " must be >= 0");
   if (t.size() != y.size())
     throw InputError("moving average: " + std::to_string(t.size()) + " times but " + std::to_string(y.size()) +
                      " values");
   for (size_t k = 1; k < t.size(); k++)
     if (t[k] < t[k - 1])
-      throw InputError("moving average: time decreases at sample " + std::to_string(k) + " (" + num(t[k - 1]) + " then " +
-                       num(t[k]) + ")");
+      throw InputError("moving average: time decreases at sample " + std::to_string(k) + " (" + format_number("%g", t[k - 1]) +
+                       " then " + format_number("%g", t[k]) + ")");
   if (window == 0.0) return y;
   // two pointers over the sorted times, a running sum over [lo, hi)
   std::vector<double> out(y.size());

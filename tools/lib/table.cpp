@@ -106,7 +106,8 @@ bool file_exists(const std::string &path)
 void write_text_atomic(const std::string &path, const std::string &text, bool force)
 {
   struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+  const bool exists = ::stat(path.c_str(), &st) == 0;
+  if (exists && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
     // a device or a pipe: renaming a temporary over it would replace it
     std::ofstream out(path);
     out << text;
@@ -114,8 +115,7 @@ void write_text_atomic(const std::string &path, const std::string &text, bool fo
     if (!out) throw InputError(path + ": write failed");
     return;
   }
-  if (!force && file_exists(path))
-    throw InputError(path + ": exists; not overwritten (use --force)");
+  if (!force && exists) throw InputError(path + ": exists; not overwritten (use --force)");
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp);
