@@ -196,7 +196,13 @@ expect_error sand "dmax = 0.02 m exceeds the calibre 0.0145 m" -var dmax 0.02 -v
 expect_error concrete "core = 0.2 m needs coarse > 1 \(coarse = 1" -var core 0.2
 expect_error concrete "coarse = 3 needs a fine core" -var coarse 3
 expect_error concrete "core = 0.1 m is narrower than a calibre plus two elements \(0.1362 m\)" -var core 0.1 -var coarse 2
-expect_error concrete "core = 0.25 m leaves less than two coarse elements to the radius 0.30 m" -var core 0.25 -var coarse 3
+expect_error concrete "core = 0.25 m leaves less than two coarse elements to the radius 0.30 m" -var radius 0.30 -var core 0.25 -var coarse 3
+# the quick target's defaults (session 30: the validated 0.60 m radius at
+# dtfac 0.2) and res paper's (the experiment's radius, d 5-15 mm, dtfac 0.1),
+# read from the deck's first line before the refusal
+expect_error concrete "res quick: radius 0.60 m, depth 1.50 m, d 0.015-0.030 m, dtfac 0.2, v0 -5 m/s" -var v0 -5
+expect_error concrete "res paper: radius 0.915 m, depth 1.8 m, d 0.005-0.015 m, dtfac 0.1, v0 -5 m/s" -var res paper -var v0 -5
+expect_error concrete "core = 0.5 m leaves less than two coarse elements to the radius 0.60 m" -var core 0.5 -var coarse 2
 expect_error sand "core = 0.03 m needs coarse > 1 \(coarse = 1" -var core 0.03 -var coarse 1
 expect_error sand "coarse = 3 needs a fine core" -var core -1 -var coarse 3
 expect_error sand "coarse = 3 needs a fine core" -var res paper -var coarse 3    # paper: uniform d 2-4 mm
