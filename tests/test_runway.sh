@@ -133,6 +133,16 @@ expect_error "v0 = 0 m/s must be positive" -var v0 0
 expect_error "need 0 < dmin < dmax \(dmin = 0.03, dmax = 0.02\)" -var dmin 0.03 -var dmax 0.02
 expect_error "vref = nose: use tip, com or tail" -var vref nose
 expect_error "res = fine: use quick or paper" -var res fine
+# the resolved target the deck prints first (refused at v0 = 0, before any
+# packing): the quick defaults and res paper's
+resolved() {    # regex -var overrides...
+  local regex=$1 rc=0; shift
+  "$lmp" -in "$decks/runway/runway.in" -var decks "$decks" "$@" -var v0 0 -screen none -log err.log > err.out 2>&1 < /dev/null || rc=$?
+  if [ $rc -ne 0 ] && grep -Eq "^$regex" err.log; then echo "ok: runway.in $* -> $(grep -E "^$regex" err.log | head -n 1)"
+  else echo "FAIL: runway.in $* (rc $rc) did not print '$regex'"; tail -n 3 err.log; status=1; fi
+}
+resolved "runway.in: res quick: mass 13 kg, v0 0 m/s, slab 0.30 m on sand 0.60 m, width 0.50 m, d 0.015-0.030 m, dtfac 0.1"
+resolved "runway.in: res paper: mass 9 kg, v0 0 m/s, slab 0.40 m on sand 6.5 m, width 1.8 m, d 0.005-0.015 m, dtfac 0.1" -var res paper -var mass 9 -var hc 0.40
 expect_error "width = 0.2 m is below three calibres" -var width 0.2
 expect_error "concrete parameters /nonexistent.params: no such file" -var concrete /nonexistent.params
 expect_error "dmax = 0.08 m exceeds the calibre 0.076 m" -var hc 0.2 -var dmax 0.08

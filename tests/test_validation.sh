@@ -203,6 +203,8 @@ expect_error concrete "core = 0.25 m leaves less than two coarse elements to the
 expect_error concrete "res quick: radius 0.60 m, depth 1.50 m, d 0.015-0.030 m, dtfac 0.2, v0 -5 m/s" -var v0 -5
 expect_error concrete "res paper: radius 0.915 m, depth 1.8 m, d 0.005-0.015 m, dtfac 0.1, v0 -5 m/s" -var res paper -var v0 -5
 expect_error concrete "core = 0.5 m leaves less than two coarse elements to the radius 0.60 m" -var core 0.5 -var coarse 2
+expect_error sand "res quick: width 0.6 m, depth 0.6 m, d 0.005-0.010 m, core 0.05 m, coarse 3, dtfac 0.1, v0 -5 m/s" -var v0 -5
+expect_error sand "res paper: width 0.6 m, depth 1.7 m, d 0.002-0.004 m, core -1 m, coarse 1, dtfac 0.1, v0 -5 m/s" -var res paper -var v0 -5
 expect_error sand "core = 0.03 m needs coarse > 1 \(coarse = 1" -var core 0.03 -var coarse 1
 expect_error sand "coarse = 3 needs a fine core" -var core -1 -var coarse 3
 expect_error sand "coarse = 3 needs a fine core" -var res paper -var coarse 3    # paper: uniform d 2-4 mm
