@@ -111,10 +111,10 @@ else echo "FAIL: sand_as_concrete.params gave the slab layer '$c_coeff', the san
 # ERROR line matching regex (the overrides go first: the first definition of
 # an index variable wins; tail_args follow them)
 tail_args=()
-refuse() {
+refuse() {    # deck regex -var overrides... (the regex matched on an ERROR line, or after line_re if set)
   local in=$1 regex=$2 rc=0 hit; shift 2
   "$lmp" -in "$in" "$@" "${tail_args[@]}" -screen none -log err.log > err.out 2>&1 < /dev/null || rc=$?
-  hit=$(cat err.log err.out | grep -E "^ERROR.*$regex" | head -n 1 || true)
+  hit=$(cat err.log err.out | grep -E "${line_re:-^ERROR.*}$regex" | head -n 1 || true)
   if [ $rc -ne 0 ] && [ -n "$hit" ]; then echo "ok: $(basename "$in") $* -> $hit"
   else echo "FAIL: $(basename "$in") $* gave rc $rc without '$regex'"; tail -n 3 err.log; status=1; fi
 }
@@ -135,12 +135,7 @@ expect_error "vref = nose: use tip, com or tail" -var vref nose
 expect_error "res = fine: use quick or paper" -var res fine
 # the resolved target the deck prints first (refused at v0 = 0, before any
 # packing): the quick defaults and res paper's
-resolved() {    # regex -var overrides...
-  local regex=$1 rc=0; shift
-  "$lmp" -in "$decks/runway/runway.in" -var decks "$decks" "$@" -var v0 0 -screen none -log err.log > err.out 2>&1 < /dev/null || rc=$?
-  if [ $rc -ne 0 ] && grep -Eq "^$regex" err.log; then echo "ok: runway.in $* -> $(grep -E "^$regex" err.log | head -n 1)"
-  else echo "FAIL: runway.in $* (rc $rc) did not print '$regex'"; tail -n 3 err.log; status=1; fi
-}
+resolved() { tail_args=(-var decks "$decks" -var v0 0); line_re=^ refuse "$decks/runway/runway.in" "$@"; }
 resolved "runway.in: res quick: mass 13 kg, v0 0 m/s, slab 0.30 m on sand 0.60 m, width 0.50 m, d 0.015-0.030 m, dtfac 0.1"
 resolved "runway.in: res paper: mass 9 kg, v0 0 m/s, slab 0.40 m on sand 6.5 m, width 1.8 m, d 0.005-0.015 m, dtfac 0.1" -var res paper -var mass 9 -var hc 0.40
 expect_error "width = 0.2 m is below three calibres" -var width 0.2
