@@ -579,6 +579,22 @@ void BondBPMMohr::init_style()
 
   rot_flag = (atom->omega_flag && atom->torque_flag) ? 1 : 0;
   sync_counts();
+
+  // room in the exchange buffers for one migrating atom. Comm and Irregular
+  // keep only BUFEXTRA (1024 doubles) plus the fixes' maxexchange beyond
+  // their buffers' fill mark, and neither the atom style (its bonds and
+  // specials) nor the history's fix property/atom (every one of its
+  // bond_per_atom x nhistory columns) declares its size: with a large
+  // extra/bond/per/atom (a graded packing, decks/common/target.in) one atom
+  // outgrew the slack and its packing wrote past the send buffer (heap
+  // corruption, "realloc(): invalid next size", under MPI only).
+  // Declared on the history fix: x, v, tag, type, mask, image and the count
+  // (11), bpm/sphere's molecule, num_bond, nspecial[3], radius, rmass,
+  // omega[3], quat[4] (14), bond_type and bond_atom, special, the history.
+  if (fix_bond_history) {
+    const int need = 25 + (2 + nhistory) * atom->bond_per_atom + atom->maxspecial;
+    fix_bond_history->maxexchange = MAX(fix_bond_history->maxexchange, need);
+  }
   if (atom->radius_flag == 0 && rot_flag)
     error->all(FLERR, "Bond bpm/mohr with rotating particles needs per-atom radius");
 

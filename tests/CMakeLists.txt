@@ -97,6 +97,12 @@ add_test(NAME invariance_ranks_newton
           ${CMAKE_CURRENT_SOURCE_DIR}/decks/invariance.in)
 set_tests_properties(invariance_ranks_newton PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
 
+# atoms with room for 256 bonds migrate between ranks (the exchange buffer's size)
+add_test(NAME exchange_many_bonds
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_exchange.sh ${CMAKE_BINARY_DIR}/lmp
+          ${CMAKE_CURRENT_SOURCE_DIR}/decks/exchange.in)
+set_tests_properties(exchange_many_bonds PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 300)
+
 # restart mid-run continues the uninterrupted run (bond and contact history included)
 foreach(np 1 2)
   add_test(NAME restart_continuation_np${np}
