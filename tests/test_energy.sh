@@ -4,11 +4,8 @@
 #   Ks = 0             : total energy (kinetic + rotational + bond + pair) within 1e-5 relative
 #   Ks from Eq. (8)    : drift within 1e-3 relative, with the particles spinning
 #   test_energy.sh <lmp> <deck>
-set -euo pipefail
 lmp=$1 deck=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
 status=0
 check() {  # check <shear yes|no> <limit>
   "$lmp" -in "$deck" -screen none -log "log_$1" -var shear "$1" -var dt 5e-9 -var nsteps 10000 ||

@@ -6,11 +6,8 @@
 # migrating atom, the 2- and 3-rank runs aborted ("realloc(): invalid next
 # size": the exchange overran its send buffer).
 #   test_exchange.sh <lmp> <deck>
-set -euo pipefail
 lmp=$1 deck=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
 status=0
 for np in 1 2 3; do
   if ! mpirun -np "$np" "$lmp" -in "$deck" -log "log_$np" -screen none > "out_$np" 2>&1; then

@@ -13,11 +13,8 @@
 # straight compaction keeps; (4) the refusals of bad grading, shape and
 # shuffle variables.
 #   test_packing.sh <lmp> <deck>
-set -euo pipefail
 lmp=$1 deck=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
 status=0
 field() { grep '^RESULT' "$1" | tail -n 1 | tr ' ' '\n' | awk -F= -v k="$2" '$1 == k {print $2}'; }
 

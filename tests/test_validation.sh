@@ -5,11 +5,8 @@
 # refusal of a bad or contradictory variable
 # (before any packing is made).
 #   test_validation.sh <lmp> <decks-dir>
-set -euo pipefail
 lmp=$1 decks=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
 status=0
 concrete=(-var decks "$decks" -var radius 0.16 -var depth 0.8 -var dmin 0.02 -var dmax 0.03 -var v0 150
           -var packdir "$work/packs" -var ncompact 4000 -var nrelax 1000)
