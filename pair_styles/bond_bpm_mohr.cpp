@@ -625,6 +625,7 @@ void BondBPMMohr::settings(int narg, char **arg)
   // The failure-record values 'mode', 'fn' and 'fs' extend the store/local
   // list of BondBPM: parse them here as placeholders and patch the packers.
   std::vector<std::string> args(arg, arg + narg);
+  style_args = args;
   std::vector<std::pair<int, FnPtrPack>> extra;
   bool in_store = false;
   int nval = 0, skip = 0;
@@ -715,6 +716,15 @@ void BondBPMMohr::write_restart(FILE *fp)
   for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax, gf})
     fwrite(&a[1], sizeof(double), nt, fp);
   fwrite(nbroken_global, sizeof(double), 3, fp);
+  // the style's arguments (store/local and its values among them), each as
+  // its length and characters, so read_restart sets the style up again
+  const int nargs = style_args.size();
+  fwrite(&nargs, sizeof(int), 1, fp);
+  for (const auto &a : style_args) {
+    const int len = a.size();
+    fwrite(&len, sizeof(int), 1, fp);
+    fwrite(a.data(), sizeof(char), len, fp);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -738,6 +748,41 @@ void BondBPMMohr::read_restart(FILE *fp)
   for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax, gf})
     MPI_Bcast(&a[1], nt, MPI_DOUBLE, 0, world);
   for (int i = 1; i <= nt; i++) setflag[i] = 1;
+
+  // the bond_style arguments of the run that wrote the file: applied again,
+  // they recreate the store/local output (fix ID, interval, values)
+  int nargs = 0;
+  std::vector<std::string> args;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &nargs, sizeof(int), 1, fp, nullptr, error);
+    for (int i = 0; i < nargs; i++) {
+      int len = 0;
+      utils::sfread(FLERR, &len, sizeof(int), 1, fp, nullptr, error);
+      std::string a(len, ' ');
+      if (len > 0) utils::sfread(FLERR, &a[0], sizeof(char), len, fp, nullptr, error);
+      args.push_back(a);
+    }
+  }
+  MPI_Bcast(&nargs, 1, MPI_INT, 0, world);
+  args.resize(nargs);
+  for (auto &a : args) {
+    int len = a.size();
+    MPI_Bcast(&len, 1, MPI_INT, 0, world);
+    a.resize(len);
+    if (len > 0) MPI_Bcast(&a[0], len, MPI_CHAR, 0, world);
+  }
+  if (nargs > 0) {
+    std::vector<char *> argv;
+    for (auto &a : args) argv.push_back(&a[0]);
+    // BondBPM::settings also makes the bond history fix where none exists;
+    // made here, before read_restart reads the fixes' saved state, it would
+    // start empty (the bonds' r0 and shear history lost). A placeholder
+    // keeps it from doing so (settings does not use the fix) and init_style
+    // makes it at the first run, as without a restart.
+    fix_bond_history = reinterpret_cast<FixBondHistory *>(this);
+    settings(nargs, argv.data());
+    fix_bond_history = nullptr;
+  }
 }
 
 /* ---------------------------------------------------------------------- */

@@ -15,6 +15,9 @@ BondStyle(bpm/mohr,BondBPMMohr);
 
 #include "bond_bpm.h"
 
+#include <string>
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class BondBPMMohr : public BondBPM {
@@ -60,6 +63,12 @@ class BondBPMMohr : public BondBPM {
   double soft_ratio(int, int, int, double, double) const;
   void timestep_advice();
   void sync_counts();
+
+  // the bond_style arguments, kept for restart files: BondBPM's own restart
+  // data holds neither store/local nor its values, so a restarted run would
+  // lose the broken-bond output (or, given the bond_style command again,
+  // its broken-bond counts)
+  std::vector<std::string> style_args;
 
   void pack_mode(int, int, int);
   void pack_fn(int, int, int);

@@ -34,4 +34,29 @@ awk 'FNR==NR { if (FNR>9) for (k=2;k<=10;k++) { ref[FNR,k]=$k; a=($k<0?-$k:$k); 
              printf "  %-7s max |diff| %.3g (column max %.3g)\n", name[k-1], dmax[k], amax[k] }
            printf "%d atoms: max diff relative to column scale %.3g (limit 1e-9)\n", n, m; exit (m > 1e-9 || n == 0) }' \
     pos_full.dump pos_cont.dump || status=1
+# the broken-bond records (bond_style ... store/local, restored from the
+# restart file): the continued run's windows (steps 150, 200) equal the
+# uninterrupted run's, and the half run's (50, 100) its first two
+records() {  # records <dump>: 'step record...' per broken bond, sorted
+  awk '/^ITEM: TIMESTEP/ { getline; step = $1; rec = 0; next }
+       /^ITEM: ENTRIES/ { rec = 1; next } /^ITEM:/ { rec = 0; next }
+       rec { print step, $0 }' "$1" | sort
+}
+for f in brk_full.dump brk_half.dump brk_cont.dump; do
+  [ -s "$f" ] || { echo "FAIL: no broken-bond records $f"; exit 1; }
+done
+records brk_full.dump > rec_full
+cat brk_half.dump brk_cont.dump > brk_both.dump
+records brk_both.dump > rec_both
+nfull=$(wc -l < rec_full) ncont=$(records brk_cont.dump | wc -l)
+echo "broken-bond records: uninterrupted $nfull, half + continued $(wc -l < rec_both) (continued run: $ncont)"
+[ "$ncont" -gt 0 ] || { echo "FAIL: the continued run recorded no broken bond"; status=1; }
+# record by record (step, time, x, y, z, mode, fn): equal to 1e-9 relative, as the positions
+if ! paste -d' ' rec_full rec_both | awk '{ h = NF / 2; if (h != int(h) || h < 7) { print "  bad line: " $0; bad = 1; exit }
+      for (k = 1; k <= h; k++) { a = $k; b = $(k + h); d = a - b; d = (d < 0 ? -d : d);
+        s = (a < 0 ? -a : a) + (b < 0 ? -b : b); if (d > 1e-9 * s) { if (++n <= 5) print "  differs: " $0; bad = 1 } } }
+      END { exit bad }'; then
+  echo "FAIL: broken-bond records differ"; status=1
+fi
+[ "$(wc -l < rec_full)" = "$(wc -l < rec_both)" ] || { echo "FAIL: the records' counts differ"; status=1; }
 exit $status
