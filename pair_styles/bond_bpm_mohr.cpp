@@ -53,6 +53,7 @@ BondBPMMohr::BondBPMMohr(LAMMPS *_lmp) :
   partial_flag = 1;
   writedata = 1;
   rot_flag = 0;
+  restart_written = false;
 
   // history: [0] reference length r0, [1..3] shear displacement vector Xs,
   // [4] overstress damage D (rate keyword, Eq. R1) or the largest overstress
@@ -213,6 +214,21 @@ void BondBPMMohr::compute(int eflag, int vflag)
   if (!fix_bond_history->stored_flag) {
     fix_bond_history->stored_flag = true;
     store_data();
+  }
+
+  // LAMMPS's fix BOND_HISTORY copies the bonds' history to the atoms when a
+  // restart file is written (its write_restart runs pre_exchange) and marks
+  // it copied; at the next reneighbouring it then copies nothing and its
+  // post_neighbor brings back the values of the restart file's step: every
+  // history update (shear displacement, rate damage) between a periodic
+  // restart file and the next reneighbouring was lost, and a run writing
+  // restart files parted from one that did not (a DOP 6% shorter on a small
+  // concrete target). The step after such a file marks the history updated
+  // again: post_neighbor copies the atoms' values (those of the bonds, as
+  // nothing has changed them since) and sets the mark.
+  if (restart_written) {
+    fix_bond_history->post_neighbor();
+    restart_written = false;
   }
 
   if (hybrid_flag) fix_bond_history->compress_history();
@@ -421,7 +437,10 @@ void BondBPMMohr::compute(int eflag, int vflag)
   }
 
   // restart files are written by rank 0 alone: sum the counts beforehand
-  if (output->restart_flag && update->ntimestep == output->next_restart) sync_counts();
+  if (output->restart_flag && update->ntimestep == output->next_restart) {
+    sync_counts();
+    restart_written = true;
+  }
 }
 
 /* ----------------------------------------------------------------------

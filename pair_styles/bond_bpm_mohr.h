@@ -69,6 +69,9 @@ class BondBPMMohr : public BondBPM {
   // lose the broken-bond output (or, given the bond_style command again,
   // its broken-bond counts)
   std::vector<std::string> style_args;
+  // a restart file is written at the end of this step (compute sees it):
+  // the next compute marks the bond history updated again (compute)
+  bool restart_written;
 
   void pack_mode(int, int, int);
   void pack_fn(int, int, int);
