@@ -383,6 +383,8 @@ void FixProjectile::setup(int vflag)
       fcontact[k] = fcontact_restart[k];
       tcontact[k] = tcontact_restart[k];
     }
+    // the axial force the deceleration output reports: that of the kept force
+    faxial = -MathExtra::dot3(fcontact, axis0);
     restart_reset = 0;
   }
   if (dof == 6) MathExtra::mq_to_omega(angmom, quat, inertia, omega);

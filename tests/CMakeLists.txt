@@ -310,6 +310,9 @@ set_tests_properties(deck_sweep PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 90
 # the validation decks: a tiny shot of each, and their refusals
 add_test(NAME deck_validation COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_validation.sh ${CMAKE_BINARY_DIR}/lmp ${CMAKE_SOURCE_DIR}/decks)
 set_tests_properties(deck_validation PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
+# checkpoints of the shot decks: with and without, resumed on 1 and 2 ranks, refusals
+add_test(NAME deck_checkpoint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_checkpoint.sh ${CMAKE_BINARY_DIR}/lmp ${CMAKE_SOURCE_DIR}/decks)
+set_tests_properties(deck_checkpoint PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
 
 # dem-stress-strain and dem-calibrate CLIs: --help, missing file, bad column, bad options, empty data
 set(_dss ${CMAKE_BINARY_DIR}/dem-stress-strain)
