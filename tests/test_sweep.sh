@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # decks/runway/sweep.sh on 3 tiny runways: the summary CSV is complete; a
 # sweep killed after its first run and started again completes the rest
-# without rerunning the first; the LAMMPS-partition path (mpirun -np 2,
+# without rerunning the first, and one killed in the middle of a checkpointed
+# run resumes it from its checkpoint; the LAMMPS-partition path (mpirun -np 2,
 # -partition 2x1, uloop) gives the same rows; rows run one after another
 # under mpirun all finish; a changed design or a bad row
 # is refused.
@@ -55,6 +56,31 @@ out=$(PATH=/usr/bin:/bin bash "$decks/runway/sweep.sh" --design design.csv --out
   { echo "FAIL: a sweep without dem-collect accepted"; status=1; }
 echo "$out" | grep -qF "dem-collect (it writes the summary) is neither next to $work/nocollect/lmp nor on PATH" && [ ! -d nc/run_1 ] &&
   echo "ok: no dem-collect -> refused" || { echo "FAIL: no dem-collect: $out"; status=1; }
+
+# 1c. checkpoints (--checkpoint 500): a sweep killed in the middle of its run
+# resumes that run from its later checkpoint when started again (its first
+# log kept as log.part1.lammps) and ends with the DOP of the same row run
+# through (s/run_1) within 5e-3 (a resumed run keeps the state, not
+# LAMMPS's order of sums: tests/test_checkpoint.sh)
+setsid bash "$decks/runway/sweep.sh" --design design.csv --out c --jobs 1 --rows 1 --checkpoint 500 --lmp "$lmp" "${tiny[@]}" > ck1.txt 2>&1 &
+pid=$!
+for _ in $(seq 1200); do [ -f c/run_1/checkpoint.b.restart ] && break; sleep 0.1; done
+kill -- -$pid 2>/dev/null || true
+wait $pid 2>/dev/null || true
+if [ -f c/run_1/DONE ] || [ ! -f c/run_1/checkpoint.b.restart ]; then
+  echo "FAIL: the checkpointed run was not caught between its checkpoints and its end"; cat ck1.txt; status=1
+else
+  bash "$decks/runway/sweep.sh" --design design.csv --out c --jobs 1 --rows 1 --checkpoint 500 --lmp "$lmp" "${tiny[@]}" | tee ck2.txt
+  grep -q "run 1 resumes from its checkpoint .*c/run_1/checkpoint\.[ab]\.restart" ck2.txt || { echo "FAIL: the run did not resume from a checkpoint"; status=1; }
+  grep -q "resuming from checkpoint\.[ab]\.restart at step [1-9]" c/run_1/log.lammps || { echo "FAIL: no resuming line in the run's log"; status=1; }
+  [ -s c/run_1/log.part1.lammps ] || { echo "FAIL: the first part's log was not kept"; status=1; }
+  a=$(grep '^RESULT runway' s/run_1/log.lammps | grep -o 'dop_m=[^ ]*' | cut -d= -f2)
+  b=$(grep '^RESULT runway' c/run_1/log.lammps | grep -o 'dop_m=[^ ]*' | cut -d= -f2)
+  awk -v a="$a" -v b="$b" 'BEGIN { d = (b - a) / a; d = (d < 0 ? -d : d);
+      printf "resumed sweep run: DOP %s against %s run through, rel diff %.3g (limit 5e-3)\n", b, a, d; exit (b == "" || d > 5e-3) }' || status=1
+fi
+out=$(bash "$decks/runway/sweep.sh" --design design.csv --out c --checkpoint 300 --lmp "$lmp" 2>&1) && { echo "FAIL: --checkpoint 300 accepted"; status=1; }
+echo "$out" | grep -q -- "--checkpoint 300 is not a multiple of 500" && echo "ok: --checkpoint 300 -> refused" || { echo "FAIL: --checkpoint 300: $out"; status=1; }
 
 # 2. the partition path gives the same rows
 bash "$decks/runway/sweep.sh" --design design.csv --out p --partition --jobs 2 --lmp "$lmp" "${tiny[@]}" | tee part.txt

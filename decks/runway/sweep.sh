@@ -4,7 +4,7 @@
 # marked by their DONE file, are not redone). decks/runway/README.md.
 #
 #   sweep.sh [--design FILE] [--out DIR] [--jobs N] [--np R] [--partition] [--lmp PATH]
-#            [--rows ID,ID,...] [--dry-run] [-- -var NAME VALUE ...]
+#            [--checkpoint STEPS] [--rows ID,ID,...] [--dry-run] [-- -var NAME VALUE ...]
 #
 #   --design   CSV with columns mass_kg, striking_velocity_m_s, slab_thickness_m
 #              and optionally run (folder run_<run>; else the row number).
@@ -17,11 +17,15 @@
 #              with LAMMPS's uloop (each partition takes the next unfinished row)
 #   --lmp      LAMMPS with the runwaydem styles (default: build/lmp of this tree, else lmp);
 #              the dem-collect next to it (else on PATH) writes the summary
+#   --checkpoint  every run writes a checkpoint every STEPS steps of its shot (a
+#              multiple of 500; runway.in -var checkpoint); a run left unfinished
+#              with a complete checkpoint resumes from its later one when the
+#              sweep is started again (its earlier log kept as log.part<K>.lammps)
 #   after --   extra arguments for every run (e.g. -var res paper -var hs 2.0)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 decks=$(cd "$here/.." && pwd)
-design=$decks/data/runway_dop.csv out=sweep jobs=0 np=1 partition=0 rows="" dry=0
+design=$decks/data/runway_dop.csv out=sweep jobs=0 np=1 partition=0 rows="" dry=0 ckpt=0
 lmp=$decks/../build/lmp
 [ -x "$lmp" ] || lmp=lmp
 die() { echo "sweep.sh: error: $*" >&2; exit 2; }
@@ -33,6 +37,7 @@ while [ $# -gt 0 ]; do
     --np) np=${2:?}; shift 2 ;;
     --partition) partition=1; shift ;;
     --lmp) lmp=${2:?}; shift 2 ;;
+    --checkpoint) ckpt=${2:?}; shift 2 ;;
     --rows) rows=${2:?}; shift 2 ;;
     --dry-run) dry=1; shift ;;
     -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
@@ -43,6 +48,8 @@ done
 extra=("$@")
 [[ $np =~ ^[1-9][0-9]*$ ]] || die "--np $np is not a positive integer"
 [[ $jobs =~ ^[0-9]+$ ]] || die "--jobs $jobs is not a non-negative integer"
+[[ $ckpt =~ ^[0-9]+$ ]] && [ $((ckpt % 500)) = 0 ] || die "--checkpoint $ckpt is not a multiple of 500 steps (the broken-bond output interval)"
+[ "$ckpt" -gt 0 ] && extra+=(-var checkpoint "$ckpt")
 ncores=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc 2>/dev/null || echo 1)    # nproc alone obeys OMP_NUM_THREADS
 [ "$jobs" -gt 0 ] || jobs=$(( ncores / np > 0 ? ncores / np : 1 ))
 [ -f "$design" ] || die "--design $design: no such file"
@@ -89,6 +96,28 @@ ntot=$(echo "$table" | wc -l) ntodo=$(echo -n "$todo" | grep -c . || true)
 echo "sweep.sh: $ntot runs in $design, $((ntot - ntodo)) already done, $ntodo to run ($jobs side by side, $np rank(s) each$( [ $partition = 1 ] && echo ', LAMMPS partitions'))"
 [ $dry = 1 ] && { echo "$todo"; exit 0; }
 
+# a run left unfinished with checkpoints (runway.in -var checkpoint): the later
+# of its two restart files that LAMMPS finished writing (it ends with the
+# restart format's magic string; a run killed while writing one keeps the
+# other) and the checkpoint's variables; prints the file's name, or nothing
+resume_file() {    # resume_file DIR
+  local dir=$1 f best=""
+  [ -f "$dir/checkpoint.vars" ] || return 0
+  for f in "$dir/checkpoint.a.restart" "$dir/checkpoint.b.restart"; do
+    [ -s "$f" ] && [ "$(tail -c 16 "$f" | tr -d '\0')" = "LammpS RestartT" ] || continue
+    if [ -z "$best" ] || [ "$f" -nt "$best" ]; then best=$f; fi
+  done
+  [ -n "$best" ] && basename "$best"
+  return 0
+}
+# before a run resumes: keep its earlier log (log.part<K>.lammps, K = 1, 2, ...)
+keep_log() {    # keep_log DIR
+  local k=1
+  [ -f "$1/log.lammps" ] || return 0
+  while [ -e "$1/log.part$k.lammps" ]; do k=$((k + 1)); done
+  mv "$1/log.lammps" "$1/log.part$k.lammps"
+}
+
 launch() {    # launch N: the command prefix for one run on N ranks
   if [ "$1" -gt 1 ]; then echo mpirun -np "$1" "$lmp"; else echo "$lmp"; fi
 }
@@ -103,11 +132,17 @@ if [ "$ntodo" -gt 0 ]; then
 fi
 
 run_one() {    # id m v h
-  local id=$1 m=$2 v=$3 h=$4 dir="$out/run_$1"
+  local id=$1 m=$2 v=$3 h=$4 dir="$out/run_$1" rf res=()
   mkdir -p "$dir"
   rm -f "$dir/DONE"
+  rf=$(resume_file "$dir")
+  if [ -n "$rf" ]; then
+    res=(-var resume "$rf")
+    keep_log "$dir"
+    echo "sweep.sh: run $id resumes from its checkpoint $dir/$rf"
+  fi
   if (cd "$dir" && $(launch "$np") -in "$here/runway.in" -var decks "$decks" -var mass "$m" -var v0 "$v" -var hc "$h" \
-        -var packdir "$out/packs" "${extra[@]}" -screen none -log log.lammps > stdout.txt 2>&1 < /dev/null) &&
+        -var packdir "$out/packs" "${res[@]}" "${extra[@]}" -screen none -log log.lammps > stdout.txt 2>&1 < /dev/null) &&
      grep -q '^RESULT runway' "$dir/log.lammps"; then
     : > "$dir/DONE.tmp" && mv "$dir/DONE.tmp" "$dir/DONE"
     echo "sweep.sh: run $id done ($(grep '^RESULT runway' "$dir/log.lammps" | tail -n 1 | grep -o 'dop_m=[^ ]*'))"
@@ -131,7 +166,9 @@ variable        v0 delete
 variable        hc delete
 variable        pack delete
 variable        outdir delete
+variable        resume delete
 $(echo "$todo" | awk -v o="$out" '{print "if \"${r} == " NR "\" then \"variable dir string " o "/run_" $1 "\" \"variable mass index " $2 "\" \"variable v0 index " $3 "\" \"variable hc index " $4 "\""}')
+$(echo "$todo" | while read -r id m v h; do rf=$(resume_file "$out/run_$id"); if [ -n "$rf" ]; then echo "if \"\${r} == $(echo "$todo" | awk -v i="$id" '$1 == i {print NR}')\" then \"variable resume index $out/run_$id/$rf\""; fi; done)
 variable        outdir index \${dir}
 shell           mkdir \${dir}
 log             \${dir}/log.lammps
@@ -142,6 +179,10 @@ next            r
 jump            SELF row
 EOT
   } > "$out/partition.in"
+  echo "$todo" | while read -r id m v h; do
+    rf=$(resume_file "$out/run_$id")
+    if [ -n "$rf" ]; then keep_log "$out/run_$id"; echo "sweep.sh: run $id resumes from its checkpoint $out/run_$id/$rf"; fi
+  done
   extra_flat=()
   [ ${#extra[@]} -gt 0 ] && extra_flat=("${extra[@]}")
   mpirun -np $((jobs * np)) "$lmp" -partition "${jobs}x${np}" -in "$out/partition.in" -var decks "$decks" \
