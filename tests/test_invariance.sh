@@ -5,11 +5,8 @@
 # 1e-6 of the mean diameter and broken-bond counts within 1%; with spins and
 # rolling friction, 2 ranks newton off against 1 rank, and a visible effect.
 #   test_invariance.sh <lmp> <deck>
-set -euo pipefail
 lmp=$1 deck=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
 run() {  # run <np> <newton_pair> <tag> [-var ...]
   local np=$1 nt=$2 tag=$3; shift 3
   mpirun -np "$np" "$lmp" -in "$deck" -log "log_$tag" -screen none -var newton_pair "$nt" -var tag "$tag" "$@" ||

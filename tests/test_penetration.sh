@@ -11,11 +11,8 @@
 #     and to 1e-9 with them when fix restart/forces keeps the forces of the
 #     restart step in the file (measured: equal to the last digit).
 #   test_penetration.sh <lmp> <deck>
-set -euo pipefail
 lmp=$1 deck=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
 run() {  # run <np> <tag> [vars...]
   local np=$1 tag=$2
   shift 2

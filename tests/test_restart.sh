@@ -6,13 +6,10 @@
 # counts by mode, bond and pair energies equal), so the bond history (r0, Xs),
 # the contact history and the broken-bond counters survive the restart.
 #   test_restart.sh <np> <lmp> <deck-dir> [extra -var arguments of the writing runs]
-set -euo pipefail
 np=$1 lmp=$2 decks=$3
 shift 3
 extra=("$@")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
 mpirun -np "$np" "$lmp" -in "$decks/restart_build.in" -screen none -log log_full -var mode full "${extra[@]}" || { tail -20 log_full; exit 1; }
 mpirun -np "$np" "$lmp" -in "$decks/restart_build.in" -screen none -log log_half -var mode half "${extra[@]}" || { tail -20 log_half; exit 1; }
 [ -s half.100.restart ] || { echo "FAIL: no restart file half.100.restart"; exit 1; }

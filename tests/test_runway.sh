@@ -9,11 +9,8 @@
 # variables are refused with a message naming them; decks/prep/cut.in and
 # decks/calibration/sand_as_concrete.params (a sand-only target) work.
 #   test_runway.sh <lmp> <decks-dir> <reference>
-set -euo pipefail
 lmp=$1 decks=$2 ref=$3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 tiny=(-var decks "$decks" -var width 0.25 -var hc 0.06 -var hs 0.4 -var dmin 0.02 -var dmax 0.03
       -var mass 3 -var v0 100 -var vref tip -var dtfac 0.1 -var packdir "$work/packs")

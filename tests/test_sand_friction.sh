@@ -10,11 +10,8 @@
 # cubes, 57.1 on this one, 48.5 on the shuffled 2,226-sphere calibration cube);
 # and a sand file's s_gf reaches bond_coeff (soften).
 #   test_sand_friction.sh <lmp> <decks-dir>
-set -euo pipefail
 lmp=$1 decks=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
 "$lmp" -in "$decks/prep/pack.in" -var lx 0.07 -var ly 0.07 -var lz 0.07 -var dmin 0.006 -var dmax 0.012 \
   -var density 2350 -var faces flat -var out cube.data -screen none -log log_pack
 status=0

@@ -9,11 +9,8 @@
 # And triaxial.in's drop test counts only from drop_from on (a 200 MPa test
 # on the default flat cube ended after two samples without it).
 #   test_servo.sh <lmp> <decks-dir>
-set -euo pipefail
 lmp=$1 decks=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
 "$lmp" -in "$decks/prep/pack.in" -var lx 0.07 -var ly 0.07 -var lz 0.07 -var ncompact 6000 -var nrelax 2000 \
   -var faces flat -var out cube.data -screen none -log log_pack
 grep -q 'spheres touch' log_pack || { echo "FAIL: pack.in did not seat the faces"; tail -5 log_pack; exit 1; }

@@ -9,11 +9,8 @@
 # reach this deck's bonds; the crushing keywords (c_crush, c_lock, c_harden)
 # reach pair_coeff and a hardening without crushing is refused.
 #   test_uniaxial.sh <lmp> <decks-dir> <reference>
-set -euo pipefail
 lmp=$1 decks=$2 ref=$3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
 "$lmp" -in "$decks/prep/pack.in" -var lx 0.07 -var ly 0.07 -var lz 0.07 -var ncompact 6000 -var nrelax 2000 \
   -var out cube.data -screen none -log log_pack
 "$lmp" -in "$decks/calibration/uniaxial.in" -var decks "$decks" -var data cube.data \
