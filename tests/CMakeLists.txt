@@ -183,6 +183,13 @@ foreach(case
   add_test(NAME dem_collect_${name} COMMAND sh -c "exe=\"$0\" && \"$exe\" --quiet \"$@\" 2>&1; echo exit=$?" ${_dc} ${args})
   set_tests_properties(dem_collect_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}(.|\n)*exit=[1-9]")
 endforeach()
+# a model trained on the shipped table, then predict with the wrong number of
+# inputs and critical with a projectile that cannot be built: each refused by name
+add_test(NAME dem_surrogate_model_refusals
+  COMMAND sh -c "d=$(mktemp -d) && m=\"$d/model.json\" && \"$0\" train --data \"$1\" --model \"$m\" > /dev/null && \"$0\" predict --model \"$m\" --x 9 0.3 2>&1; echo exit=$?; \"$0\" critical --model \"$m\" --crh 0.1 2>&1; echo exit=$?; rm -rf \"$d\""
+          ${_ds} ${_data})
+set_tests_properties(dem_surrogate_model_refusals PROPERTIES PASS_REGULAR_EXPRESSION
+  "--x needs 3 values \\(mass_kg slab_thickness_m striking_velocity_m_s\\), got 2\nexit=[1-9](.|\n)*projectile: ogive CRH 0.1 must be >= 0.5 \\(0.5 is a hemisphere\\)\nexit=[1-9]")
 add_test(NAME dem_surrogate_text_column
   COMMAND sh -c "\"$0\" train --data \"$1\" --output crater --model /dev/null 2>&1; echo exit=$?" ${_ds}
           ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/dataset_text.csv)
@@ -333,6 +340,9 @@ foreach(case
     "cal_out|${_dcal} --data ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty.csv -o ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty.csv|--out [^ ]*empty.csv exists \\(use --force to replace it\\)"
     "cal_work|${_dcal} --data ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty.csv --work ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/calibration_work -o ${CMAKE_BINARY_DIR}/cal_never.params|holds earlier tests \\(use --force or another folder\\)"
     "sur_notjson|${CMAKE_BINARY_DIR}/dem-surrogate predict --model ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty.csv --x 1 2 3|empty.csv: not JSON"
+    "cal_work_create|${_dcal} --data ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty.csv --work /dev/null/sub -o ${CMAKE_BINARY_DIR}/cal_never.params|--work /dev/null/sub: cannot create the folder"
+    "vdepth_resistance_mass|${CMAKE_BINARY_DIR}/dem-vdepth --depths 0.1 --resistance ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt|--resistance needs --mass"
+    "vdepth_resistance_density|${CMAKE_BINARY_DIR}/dem-vdepth --depths 0.1 --resistance --mass 13 --caliber 0.0762 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel.txt|--resistance needs --density"
     "cal_lmp|${_dcal} --data ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/empty.csv --lmp /nonexistent/lmp --work ${CMAKE_BINARY_DIR}/cal_test_work2 -o ${CMAKE_BINARY_DIR}/cal_test.params --force|iteration 0: /nonexistent/lmp exited with status")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)

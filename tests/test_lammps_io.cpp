@@ -115,6 +115,9 @@ TEST(LammpsIO, TruncatedAndMalformedDumps)
   EXPECT_NE(msg.find("decel.txt:1: expected 'ITEM: TIMESTEP'"), std::string::npos) << msg;
   msg = error_of([] { read_dump(fx("does_not_exist.dump")); });
   EXPECT_NE(msg.find("does_not_exist.dump: cannot open"), std::string::npos) << msg;
+  // a row with fewer values than the ATOMS line names columns: the file and line named
+  msg = error_of([] { read_dump(fx("dump_short_row.lammpstrj")); });
+  EXPECT_NE(msg.find("dump_short_row.lammpstrj:11: 4 values, expected 5"), std::string::npos) << msg;
 }
 
 TEST(LammpsIO, DumpLocalEntries)
