@@ -184,12 +184,15 @@ foreach(case
   set_tests_properties(dem_collect_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}(.|\n)*exit=[1-9]")
 endforeach()
 # a model trained on the shipped table, then predict with the wrong number of
-# inputs and critical with a projectile that cannot be built: each refused by name
+# inputs and critical with a projectile that cannot be built: each refused by
+# name; critical over a range above the 20 cm slab's critical velocity and one
+# below the 40 cm slab's: each case marked '< vmin' / '> vmax', with a note
+# and the CSV's range column
 add_test(NAME dem_surrogate_model_refusals
-  COMMAND sh -c "d=$(mktemp -d) && m=\"$d/model.json\" && \"$0\" train --data \"$1\" --model \"$m\" > /dev/null && \"$0\" predict --model \"$m\" --x 9 0.3 2>&1; echo exit=$?; \"$0\" critical --model \"$m\" --crh 0.1 2>&1; echo exit=$?; rm -rf \"$d\""
+  COMMAND sh -c "d=$(mktemp -d) && m=\"$d/model.json\" && \"$0\" train --data \"$1\" --model \"$m\" > /dev/null && \"$0\" predict --model \"$m\" --x 9 0.3 2>&1; echo exit=$?; \"$0\" critical --model \"$m\" --crh 0.1 2>&1; echo exit=$?; \"$0\" critical --model \"$m\" --masses 13 --slabs 0.2 --vmin 300 --vmax 320 --csv \"$d/c.csv\" && cat \"$d/c.csv\" && \"$0\" critical --model \"$m\" --masses 9 --slabs 0.4 --vmin 150 --vmax 160; rm -rf \"$d\""
           ${_ds} ${_data})
 set_tests_properties(dem_surrogate_model_refusals PROPERTIES PASS_REGULAR_EXPRESSION
-  "--x needs 3 values \\(mass_kg slab_thickness_m striking_velocity_m_s\\), got 2\nexit=[1-9](.|\n)*projectile: ogive CRH 0.1 must be >= 0.5 \\(0.5 is a hemisphere\\)\nexit=[1-9]")
+  "--x needs 3 values \\(mass_kg slab_thickness_m striking_velocity_m_s\\), got 2\nexit=[1-9](.|\n)*projectile: ogive CRH 0.1 must be >= 0.5 \\(0.5 is a hemisphere\\)\nexit=[1-9]\n(.|\n)*13 +0.2 +0.4676 +< 300 +300.000 +- +- \\(0/1\\)(.|\n)*1 case\\(s\\) marked '< 300' reach the target DOP already at vmin(.|\n)*ndrc_degen_perforation_m_s,range\n13,0.2,com,0.467622,nan,300,0,nan,nan,0,93.7516,below_vmin\n(.|\n)*9 +0.4 +0.6676 +> 160 (.|\n)*1 case\\(s\\) marked '> 160' stay short of the target DOP up to vmax")
 add_test(NAME dem_surrogate_text_column
   COMMAND sh -c "\"$0\" train --data \"$1\" --output crater --model /dev/null 2>&1; echo exit=$?" ${_ds}
           ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/dataset_text.csv)

@@ -101,3 +101,29 @@ TEST(Critical, RootFinderAndGAAgree)
   EXPECT_LT(tip.v_root, com.v_root);
   EXPECT_THROW(parse_criterion("nose"), InputError);
 }
+
+// a DOP linear in the velocity, 2 mm per m/s: the tip criterion's root at 0.5 m
+// is 250 m/s by hand; a range that starts above it, or ends below it, says so
+TEST(Critical, RootByHandAndTheSideOfAMissedRange)
+{
+  const auto dop = [](double v) { return 0.002 * v; };
+  CriticalOptions co;
+  co.criterion = Criterion::Tip;
+  auto r = critical_velocity(dop, 0.5, co);
+  ASSERT_TRUE(r.bracketed);
+  EXPECT_EQ(r.outside, 0);
+  EXPECT_NEAR(r.v_root, 250.0, 1e-6);
+  EXPECT_NEAR(r.v_ga, 250.0, 0.5);
+  co.vmin = 260.0;
+  co.vmax = 400.0;
+  r = critical_velocity(dop, 0.5, co);
+  EXPECT_FALSE(r.bracketed);
+  EXPECT_EQ(r.outside, -1);
+  EXPECT_NEAR(r.v_ga, 260.0, 0.5);    // the range's end nearest the target
+  co.vmin = 100.0;
+  co.vmax = 240.0;
+  r = critical_velocity(dop, 0.5, co);
+  EXPECT_FALSE(r.bracketed);
+  EXPECT_EQ(r.outside, 1);
+  EXPECT_NEAR(r.v_ga, 240.0, 0.5);
+}

@@ -357,10 +357,10 @@ int cmd_critical(const std::string &model_path, const std::vector<double> &masse
               "|diff|", "members mean+-sd", "NDRC/Degen");
   std::ostringstream os;
   os << "mass_kg,slab_thickness_m,criterion,target_dop_m,v_critical_root_m_s,v_critical_ga_m_s,bracketed,"
-        "members_mean_m_s,members_sd_m_s,members_bracketed,ndrc_degen_perforation_m_s\n";
+        "members_mean_m_s,members_sd_m_s,members_bracketed,ndrc_degen_perforation_m_s,range\n";
   std::ostringstream conv;
   std::vector<std::ostringstream> curves(masses.size()), marks(masses.size());
-  int ncurve = 0;
+  int ncurve = 0, n_outside[2] = {0, 0};
   for (size_t im_ = 0; im_ < masses.size(); im_++)
     for (double h : slabs) {
       const double mass = masses[im_];
@@ -389,16 +389,25 @@ int cmd_critical(const std::string &model_path, const std::vector<double> &masse
       for (double v : vm) sd += (v - mean) * (v - mean);
       if (vm.size() > 1) sd = std::sqrt(sd / (vm.size() - 1));
       char ms[64];
-      std::snprintf(ms, sizeof(ms), "%.1f +- %.1f (%zu/%zu)", mean, sd, vm.size(), m.members.size());
+      if (vm.empty())
+        std::snprintf(ms, sizeof(ms), "- (0/%zu)", m.members.size());
+      else
+        std::snprintf(ms, sizeof(ms), "%.1f +- %.1f (%zu/%zu)", mean, sd, vm.size(), m.members.size());
       char root[32], diff[32];
-      std::snprintf(root, sizeof(root), "%.3f", r.v_root);
+      if (r.bracketed)
+        std::snprintf(root, sizeof(root), "%.3f", r.v_root);
+      else
+        std::snprintf(root, sizeof(root), "%s %g", r.outside < 0 ? "<" : ">", r.outside < 0 ? vmin : vmax);
+      if (!r.bracketed) n_outside[r.outside < 0 ? 0 : 1]++;
       std::snprintf(diff, sizeof(diff), "%.3f", std::fabs(r.v_root - r.v_ga));
       const double v_ndrc = ndrc_degen_perforation_velocity(mass, caliber, fc, h);
-      std::printf("%8g %8g %12.4f %12s %10.3f %8s %18s %12.1f\n", mass, h, r.target_depth, r.bracketed ? root : "none",
+      std::printf("%8g %8g %12.4f %12s %10.3f %8s %18s %12.1f\n", mass, h, r.target_depth, root,
                   r.v_ga, r.bracketed ? diff : "-", ms, v_ndrc);
       os << mass << "," << h << "," << crit << "," << r.target_depth << ","
          << (r.bracketed ? std::to_string(r.v_root) : "nan") << "," << r.v_ga << "," << (r.bracketed ? 1 : 0)
-         << "," << mean << "," << sd << "," << vm.size() << "," << v_ndrc << "\n";
+         << "," << (vm.empty() ? std::string("nan") : std::to_string(mean)) << ","
+         << (vm.empty() ? std::string("nan") : std::to_string(sd)) << "," << vm.size() << "," << v_ndrc << ","
+         << (r.bracketed ? "in" : r.outside < 0 ? "below_vmin" : "above_vmax") << "\n";
       for (size_t g = 0; g < r.ga.history.size(); g++) conv << g << " " << r.ga.history[g] << "\n";
       conv << "\n\n";
       curves[im_] << "# mass " << mass << " kg, slab " << h << " m\n";
@@ -407,6 +416,14 @@ int cmd_critical(const std::string &model_path, const std::vector<double> &masse
       if (r.bracketed) marks[im_] << r.v_root << " " << r.target_depth << "\n";
       ncurve++;
     }
+  if (n_outside[0] > 0)
+    std::printf("%d case(s) marked '< %g' reach the target DOP already at vmin: the critical velocity lies below "
+                "the range searched (lower --vmin); the GA's value there is the range's end\n",
+                n_outside[0], vmin);
+  if (n_outside[1] > 0)
+    std::printf("%d case(s) marked '> %g' stay short of the target DOP up to vmax: the critical velocity lies above "
+                "the range searched (raise --vmax); the GA's value there is the range's end\n",
+                n_outside[1], vmax);
   if (!csv_out.empty()) write_text_atomic(csv_out, os.str(), force);
   if (!png_prefix.empty()) {
     write_text_atomic(png_prefix + "_ga.dat", conv.str(), true);

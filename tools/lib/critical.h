@@ -35,6 +35,8 @@ struct CriticalOptions {
 struct CriticalResult {
   double target_depth = 0.0;   // DOP at which the reference point sits at the interface
   bool bracketed = false;      // the root finder found a sign change in [vmin, vmax]
+  int outside = 0;             // not bracketed: -1 the DOP at vmin already reaches the target (the critical
+                               // velocity lies below vmin), +1 it stays below the target up to vmax
   double v_root = 0.0;         // bracketing root finder
   double v_ga = 0.0;           // GA minimising |DOP(v) - target|
   double ga_residual = 0.0;
