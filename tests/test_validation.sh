@@ -210,6 +210,10 @@ expect_error sand "core = 0.02 m is narrower than a calibre plus two elements \(
 expect_error sand "core = 0.04 m leaves less than two coarse elements to the half-width 0.05 m" -var core 0.04 -var coarse 2 -var width 0.1
 expect_error concrete "has largest spheres of 0.0[23][0-9]* m, not coarse x dmax = 0.06 m" -var radius 0.5 -var core 0.2 -var coarse 2 \
   -var pack "$full_pack" "${concrete[@]}"
+# the tiny target's packing (d 20-30 mm) given to a command for d 10-20 mm (the
+# first -var of a name wins, so these come before the tiny target's own)
+expect_error concrete "the packing .*concrete_r0.16_h0.8_d0.02-0.03_rel.data holds spheres of 0.0[23][0-9]* m, beyond dmax = 0.02 m \(a graded packing\? set -var core and -var coarse\)" \
+  -var dmin 0.01 -var dmax 0.02 -var pack "$full_pack" "${concrete[@]}"
 expect_error concrete "symmetry = half: use none or quarter" -var symmetry half
 expect_error concrete "quadrant = 5: use 1, 2, 3 or 4" -var symmetry quarter -var quadrant 5 -var pack "$full_pack" "${concrete[@]}"
 expect_error concrete "quadrant = 2 needs symmetry quarter and a whole-cylinder packing" -var quadrant 2 -var pack "$full_pack" "${concrete[@]}"
