@@ -64,6 +64,15 @@ TEST_F(ToolErrors, Table)
   expect_error([&] { t.numeric_column("b"); }, "column 'b' is not numeric \\(line 2: 'x'\\)");
   expect_error([&] { t.column("c"); }, "no column 'c' \\(columns: a, b\\)");
   expect_error([&] { write_text_atomic(dir + "/no/such/dir/out.csv", "x", false); }, "out.csv: cannot write");
+  // a device that refuses the bytes (Linux's /dev/full: ENOSPC) is a failed write, not silence
+  expect_error([&] { write_text_atomic("/dev/full", "x", true); }, "^/dev/full: write failed$");
+  // a folder in the output's place: kept without --force, and with it the
+  // temporary cannot replace it (rename fails) and is removed
+  const std::string folder = dir + "/out_dir";
+  ASSERT_EQ(::mkdir(folder.c_str(), 0755), 0);
+  expect_error([&] { write_text_atomic(folder, "x", false); }, "out_dir: exists; not overwritten \\(use --force\\)");
+  expect_error([&] { write_text_atomic(folder, "x", true); }, "out_dir: cannot rename temporary file \\(Is a directory\\)");
+  EXPECT_FALSE(file_exists(folder + ".tmp." + std::to_string(::getpid())));
   // a pipe (like /dev/null or /dev/stdout, not a regular file) is written in
   // place, not replaced by the temporary, forced or not; the test holds the
   // pipe's read end open so that the writes do not block
