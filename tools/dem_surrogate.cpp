@@ -418,11 +418,13 @@ int cmd_critical(const std::string &model_path, const std::vector<double> &masse
     }
   if (n_outside[0] > 0)
     std::printf("%d case(s) marked '< %g' reach the target DOP already at vmin: the critical velocity lies below "
-                "the range searched (lower --vmin); the GA's value there is the range's end\n",
+                "the range searched (lower --vmin); the GA's value there is where the DOP comes nearest the target, "
+                "not a critical velocity\n",
                 n_outside[0], vmin);
   if (n_outside[1] > 0)
     std::printf("%d case(s) marked '> %g' stay short of the target DOP up to vmax: the critical velocity lies above "
-                "the range searched (raise --vmax); the GA's value there is the range's end\n",
+                "the range searched (raise --vmax); the GA's value there is where the DOP comes nearest the target, "
+                "not a critical velocity\n",
                 n_outside[1], vmax);
   if (!csv_out.empty()) write_text_atomic(csv_out, os.str(), force);
   if (!png_prefix.empty()) {

@@ -63,7 +63,7 @@ CriticalResult critical_velocity(const std::function<double(double)> &dop, doubl
   if (!res.bracketed) res.outside = f(opt.vmin) >= 0.0 ? -1 : 1;
 
   // GA on |DOP(v) - target| over the same range (without a crossing its best is
-  // the range's end nearest the target, not a critical velocity)
+  // where the DOP comes nearest the target, for a growing DOP the range's end)
   res.ga = ga_minimize([&](const std::vector<double> &v) { return std::fabs(f(v[0])); }, {opt.vmin},
                        {opt.vmax}, opt.ga);
   res.v_ga = res.ga.best[0];
