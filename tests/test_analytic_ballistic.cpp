@@ -2,6 +2,7 @@
 // ballistic-limit fit with its bootstrap interval on synthetic data.
 #include "analytic.h"
 #include "ballistic.h"
+#include "input_error.h"
 #include "table.h"
 
 #include <gtest/gtest.h>
@@ -130,30 +131,22 @@ TEST(Analytic, YoungHandValues)
 // Young's refusals name what is wrong
 TEST(Analytic, YoungBadInputMessages)
 {
-  const auto message = [](const std::function<double()> &f) -> std::string {
-    try {
-      f();
-    } catch (const InputError &e) {
-      return e.what();
-    }
-    return "no InputError";
-  };
-  EXPECT_EQ(message([] { return young_nose_ogive(0.2); }), "Young: ogive CRH must be at least 0.25, got 0.200000");
-  const std::string nan_msg = message([] { return young_nose_ogive(std::nan("")); });
+  EXPECT_EQ(error_of([] { return young_nose_ogive(0.2); }), "Young: ogive CRH must be at least 0.25, got 0.200000");
+  const std::string nan_msg = error_of([] { return young_nose_ogive(std::nan("")); });
   EXPECT_NE(nan_msg.find("Young: ogive CRH must be at least 0.25, got "), std::string::npos) << nan_msg;
   EXPECT_NE(nan_msg.find("nan"), std::string::npos) << nan_msg;
   for (const auto &f : std::vector<std::function<double()>>{[] { return young_s_concrete(0.0, 0.0762, 1.8, 2.0); },
                                                            [] { return young_s_concrete(23e6, -0.07, 1.8, 2.0); },
                                                            [] { return young_s_concrete(23e6, 0.0762, 0.0, 2.0); },
                                                            [] { return young_s_concrete(23e6, 0.0762, 1.8, -1.0); }})
-    EXPECT_EQ(message(f), "Young: fc, caliber, width and thickness must be positive");
-  EXPECT_EQ(message([] { return young_s_concrete(23e6, 0.0762, 1.8, 2.0, -0.5); }),
+    EXPECT_EQ(error_of(f), "Young: fc, caliber, width and thickness must be positive");
+  EXPECT_EQ(error_of([] { return young_s_concrete(23e6, 0.0762, 1.8, 2.0, -0.5); }),
             "Young: rebar percent must lie in [0, 11)");
-  EXPECT_EQ(message([] { return young_s_concrete(23e6, 0.0762, 1.8, 2.0, 11.0); }),
+  EXPECT_EQ(error_of([] { return young_s_concrete(23e6, 0.0762, 1.8, 2.0, 11.0); }),
             "Young: rebar percent must lie in [0, 11)");
   const double s = young_s_concrete(23e6, 0.0762, 1.83, 2.0);
-  EXPECT_EQ(message([&] { return young_dop(0.0, 0.0762, 3.0, s, 250.0); }), "Young: mass, caliber and S must be positive");
-  EXPECT_EQ(message([&] { return young_dop(13.0, 0.0, 3.0, s, 250.0); }), "Young: mass, caliber and S must be positive");
-  EXPECT_EQ(message([&] { return young_dop(13.0, 0.0762, 3.0, -s, 250.0); }), "Young: mass, caliber and S must be positive");
+  EXPECT_EQ(error_of([&] { return young_dop(0.0, 0.0762, 3.0, s, 250.0); }), "Young: mass, caliber and S must be positive");
+  EXPECT_EQ(error_of([&] { return young_dop(13.0, 0.0, 3.0, s, 250.0); }), "Young: mass, caliber and S must be positive");
+  EXPECT_EQ(error_of([&] { return young_dop(13.0, 0.0762, 3.0, -s, 250.0); }), "Young: mass, caliber and S must be positive");
   EXPECT_EQ(young_dop(13.0, 0.0762, 3.0, s, 0.0), 0.0);
 }

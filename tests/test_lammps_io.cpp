@@ -4,6 +4,7 @@
 // truncated dump, dump local entries.
 #include "collect.h"
 #include "damage.h"
+#include "input_error.h"
 #include "lammps_io.h"
 #include "vdepth.h"
 
@@ -25,15 +26,6 @@ namespace {
 std::string fx(const char *name)
 {
   return std::string(FIXTURES) + "/" + name;
-}
-template <class F> std::string error_of(F f)
-{
-  try {
-    f();
-  } catch (const InputError &e) {
-    return e.what();
-  }
-  return "";
 }
 }    // namespace
 
