@@ -9,9 +9,9 @@
 #   test_sweep.sh <decks-dir> <lmp>
 decks=$1 lmp=$2
 source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
-# scratch.sh's trap, and the background sweep's process group killed first
+# on exit the background sweep's process group is killed before the scratch folder goes
 pid=999999999
-trap 'kill -- -$pid 2>/dev/null || true; rm -rf "$work"' EXIT
+scratch_on_exit() { kill -- -$pid 2>/dev/null || true; }
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 # row 3 writes the slab as 0.060: the same slab, so the same packing as 0.06
 printf 'run,mass_kg,striking_velocity_m_s,slab_thickness_m\n1,3,100,0.06\n2,3,110,0.06\n3,3,90,0.060\n' > design.csv
