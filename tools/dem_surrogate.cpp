@@ -393,12 +393,13 @@ int cmd_critical(const std::string &model_path, const std::vector<double> &masse
         std::snprintf(ms, sizeof(ms), "- (0/%zu)", m.members.size());
       else
         std::snprintf(ms, sizeof(ms), "%.1f +- %.1f (%zu/%zu)", mean, sd, vm.size(), m.members.size());
+      const int side = r.outside < 0 ? 0 : 1;    // outside the range: 0 below vmin, 1 above vmax
       char root[32], diff[32];
       if (r.bracketed)
         std::snprintf(root, sizeof(root), "%.3f", r.v_root);
       else
-        std::snprintf(root, sizeof(root), "%s %g", r.outside < 0 ? "<" : ">", r.outside < 0 ? vmin : vmax);
-      if (!r.bracketed) n_outside[r.outside < 0 ? 0 : 1]++;
+        std::snprintf(root, sizeof(root), "%s %g", side == 0 ? "<" : ">", side == 0 ? vmin : vmax);
+      if (!r.bracketed) n_outside[side]++;
       std::snprintf(diff, sizeof(diff), "%.3f", std::fabs(r.v_root - r.v_ga));
       const double v_ndrc = ndrc_degen_perforation_velocity(mass, caliber, fc, h);
       std::printf("%8g %8g %12.4f %12s %10.3f %8s %18s %12.1f\n", mass, h, r.target_depth, root,
@@ -407,7 +408,7 @@ int cmd_critical(const std::string &model_path, const std::vector<double> &masse
          << (r.bracketed ? std::to_string(r.v_root) : "nan") << "," << r.v_ga << "," << (r.bracketed ? 1 : 0)
          << "," << (vm.empty() ? std::string("nan") : std::to_string(mean)) << ","
          << (vm.empty() ? std::string("nan") : std::to_string(sd)) << "," << vm.size() << "," << v_ndrc << ","
-         << (r.bracketed ? "in" : r.outside < 0 ? "below_vmin" : "above_vmax") << "\n";
+         << (r.bracketed ? "in" : side == 0 ? "below_vmin" : "above_vmax") << "\n";
       for (size_t g = 0; g < r.ga.history.size(); g++) conv << g << " " << r.ga.history[g] << "\n";
       conv << "\n\n";
       curves[im_] << "# mass " << mass << " kg, slab " << h << " m\n";
@@ -416,16 +417,13 @@ int cmd_critical(const std::string &model_path, const std::vector<double> &masse
       if (r.bracketed) marks[im_] << r.v_root << " " << r.target_depth << "\n";
       ncurve++;
     }
-  if (n_outside[0] > 0)
-    std::printf("%d case(s) marked '< %g' reach the target DOP already at vmin: the critical velocity lies below "
-                "the range searched (lower --vmin); the GA's value there is where the DOP comes nearest the target, "
-                "not a critical velocity\n",
-                n_outside[0], vmin);
-  if (n_outside[1] > 0)
-    std::printf("%d case(s) marked '> %g' stay short of the target DOP up to vmax: the critical velocity lies above "
-                "the range searched (raise --vmax); the GA's value there is where the DOP comes nearest the target, "
-                "not a critical velocity\n",
-                n_outside[1], vmax);
+  const char *mark[2] = {"<", ">"}, *where[2] = {"below", "above"}, *change[2] = {"lower --vmin", "raise --vmax"};
+  const char *reach[2] = {"reach the target DOP already at vmin", "stay short of the target DOP up to vmax"};
+  for (int k = 0; k < 2; k++)
+    if (n_outside[k] > 0)
+      std::printf("%d case(s) marked '%s %g' %s: the critical velocity lies %s the range searched (%s); the GA's "
+                  "value there is where the DOP comes nearest the target, not a critical velocity\n",
+                  n_outside[k], mark[k], k == 0 ? vmin : vmax, reach[k], where[k], change[k]);
   if (!csv_out.empty()) write_text_atomic(csv_out, os.str(), force);
   if (!png_prefix.empty()) {
     write_text_atomic(png_prefix + "_ga.dat", conv.str(), true);

@@ -42,7 +42,8 @@ CriticalResult critical_velocity(const std::function<double(double)> &dop, doubl
   auto f = [&](double v) { return dop(v) - res.target_depth; };
 
   // bracketing: first sign change from below to above the target, then bisection
-  double a = opt.vmin, fa = f(a);
+  const double f_vmin = f(opt.vmin);
+  double a = opt.vmin, fa = f_vmin;
   for (double b = opt.vmin + opt.vstep; b <= opt.vmax + 1e-12; b += opt.vstep) {
     const double fb = f(b);
     if (fa < 0.0 && fb >= 0.0) {
@@ -60,7 +61,7 @@ CriticalResult critical_velocity(const std::function<double(double)> &dop, doubl
   }
 
   // no upward crossing: say on which side of the range the critical velocity lies
-  if (!res.bracketed) res.outside = f(opt.vmin) >= 0.0 ? -1 : 1;
+  if (!res.bracketed) res.outside = f_vmin >= 0.0 ? -1 : 1;
 
   // GA on |DOP(v) - target| over the same range (without a crossing its best is
   // where the DOP comes nearest the target, for a growing DOP the range's end)
