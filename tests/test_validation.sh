@@ -154,6 +154,35 @@ m_shape=$(field "$(grep '^RESULT validation' sand/log.lammps | tail -n 1)" mass_
 awk -v m="$m_shape" 'BEGIN { exit !(m > 0.030 && m < 0.045) }' || { echo "FAIL: sand.in's own cone mass $m_shape kg"; status=1; }
 grep -Eq '^fix +shot all projectile .* damp 0.2 mu 0.25 ' pmass/log.lammps || { echo "FAIL: -var pmu 0.25 -var pdamp 0.2 did not reach fix projectile"; status=1; }
 grep -Eq '^fix +shot all projectile .* damp 0.1 mu 0.1 ' sand/log.lammps || { echo "FAIL: the default projectile contact is not damp 0.1 mu 0.1"; status=1; }
+# -var eject: spheres more than eject m above the surface are deleted every
+# 100 steps (decks/common/shot.in). A short cone (plength 0.03 m, so the cut
+# may lie 0.04 m up) at 600 m/s into the tiny column, crushing and
+# released (the shot's defaults, no settling): the shot with the cut has
+# deleted what the same shot without it has above the cut at the end (1
+# sphere here), nothing is left above the cut but what rose in the last
+# 100 steps (less than 0.02 m at 600 m/s), and the DOP is the uncut shot's
+# (the deleted ejecta never touch the cone again; 0.044495 m both)
+ej=(-var decks "$decks" -var width 0.06 -var depth 0.35 -var core -1 -var dmin 0.006 -var dmax 0.01 -var v0 600
+    -var plength 0.03 -var packdir "$work/packs" -var ncompact 4000 -var nrelax 1000 -var image no)
+mkdir -p keep cut
+(cd keep && "$lmp" -in "$decks/validation/sand.in" "${ej[@]}" -screen none -log log.lammps) ||
+  { echo "FAIL: sand.in (short cone, 600 m/s) failed"; tail -n 5 keep/log.lammps; status=1; }
+(cd cut && "$lmp" -in "$decks/validation/sand.in" "${ej[@]}" -var eject 0.04 -screen none -log log.lammps) ||
+  { echo "FAIL: sand.in -var eject 0.04 failed"; tail -n 5 cut/log.lammps; status=1; }
+res_k=$(grep '^RESULT validation' keep/log.lammps | tail -n 1)
+res_c=$(grep '^RESULT validation' cut/log.lammps | tail -n 1)
+zcut=$(grep -o '(z > [0-9.e+-]* m) are deleted every 100 steps' cut/log.lammps | head -n 1 | awk '{print $3}')
+[ -n "$zcut" ] || { echo "FAIL: eject: no line naming the cut"; status=1; zcut=0; }
+n0=$(grep -o '^sand.in: [0-9]* spheres' cut/log.lammps | awk '{print $2}')
+above() { awk -v z="$2" '/^ITEM: ATOMS/ {a = 1; next} a && $5 > z {n++} END {print n + 0}' "$1"; }
+nabove=$(above keep/final.dump "$zcut")
+echo "eject 0.04 (z > $zcut m): $n0 spheres, $(field "$res_c" ejected) deleted, $(field "$res_c" natoms) left; without the cut $nabove above it at the end; DOP $(field "$res_c" dop_m) / $(field "$res_k" dop_m) m"
+[ "$(field "$res_k" ejected)" = 0 ] || { echo "FAIL: without -var eject $(field "$res_k" ejected) spheres deleted"; status=1; }
+awk -v e="$(field "$res_c" ejected)" -v k="$nabove" -v n0="$n0" -v n="$(field "$res_c" natoms)" \
+  'BEGIN { exit !(e >= 1 && e == k && n0 - n == e) }' || { echo "FAIL: eject: deleted $(field "$res_c" ejected), uncut shot above the cut $nabove"; status=1; }
+[ "$(above cut/final.dump "$(awk -v z="$zcut" 'BEGIN {print z + 0.02}')")" = 0 ] || { echo "FAIL: eject: spheres left above the cut"; status=1; }
+awk -v a="$(field "$res_c" dop_m)" -v b="$(field "$res_k" dop_m)" 'BEGIN { exit !(a > 0.005 && (a - b)^2 <= (0.01 * b)^2) }' ||
+  { echo "FAIL: eject changed the DOP: $(field "$res_c" dop_m) against $(field "$res_k" dop_m) m"; status=1; }
 expect_error() {    # deck regex -var overrides...
   local deck=$1 regex=$2 rc=0; shift 2
   "$lmp" -in "$decks/validation/$deck.in" "$@" -var decks "$decks" -screen none -log err.log > err.out 2>&1 < /dev/null || rc=$?
@@ -187,6 +216,8 @@ expect_error concrete "gravity needs rim = hold \(rim = elastic\)" -var gravity 
 expect_error sand "wall = 0.01 m must lie in \(0, caliber/2\)" -var wall 0.01
 expect_error sand "angle = 90 degrees must lie in \(0, 90\)" -var angle 90
 expect_error sand "pmass = 0 kg: give a positive mass, or a negative value for the mass of the shape" -var pmass 0
+expect_error sand "eject = 0.05 m: the cut would lie below the projectile tail at impact; use 0 \(keep every sphere\) or at least plength \+ dmax = 0.097 m" -var eject 0.05
+expect_error concrete "eject = -1 m: the cut would lie below the projectile tail at impact; use 0 \(keep every sphere\) or at least plength \+ dmax = 0.56073 m" -var eject -1
 expect_error sand "width = 0.05 m is below four calibres \(0.0145 m\)" -var width 0.05
 expect_error sand "dmax = 0.02 m exceeds the calibre 0.0145 m" -var dmax 0.02 -var width 0.1
 # graded targets: the grading variables, and a uniform packing given to a graded deck
