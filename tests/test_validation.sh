@@ -183,6 +183,26 @@ awk -v e="$(field "$res_c" ejected)" -v k="$nabove" -v n0="$n0" -v n="$(field "$
 [ "$(above cut/final.dump "$(awk -v z="$zcut" 'BEGIN {print z + 0.02}')")" = 0 ] || { echo "FAIL: eject: spheres left above the cut"; status=1; }
 awk -v a="$(field "$res_c" dop_m)" -v b="$(field "$res_k" dop_m)" 'BEGIN { exit !(a > 0.005 && (a - b)^2 <= (0.01 * b)^2) }' ||
   { echo "FAIL: eject changed the DOP: $(field "$res_c" dop_m) against $(field "$res_k" dop_m) m"; status=1; }
+# eject with checkpoints: a 0.2 kg short cone (it does not rebound; 21
+# spheres deleted, 16 of them before the step-2,000 checkpoint) resumed from
+# step 2,000 ends with the through run's RESULT line (1 rank); resumed
+# without -var eject it is refused, naming the atom counts
+ejc=("${ej[@]}" -var pmass 0.2 -var eject 0.04)
+mkdir -p ejck
+(cd ejck && "$lmp" -in "$decks/validation/sand.in" "${ejc[@]}" -var checkpoint 500 -screen none -log log.lammps) ||
+  { echo "FAIL: sand.in -var eject 0.04 -var checkpoint 500 failed"; tail -n 5 ejck/log.lammps; status=1; }
+(cd ejck && "$lmp" -in "$decks/validation/sand.in" "${ejc[@]}" -var resume checkpoint.b.restart -screen none -log resumed.log) ||
+  { echo "FAIL: sand.in -var eject resumed failed"; tail -n 5 ejck/resumed.log; status=1; }
+res_t=$(grep '^RESULT validation' ejck/log.lammps | tail -n 1)
+res_r=$(grep '^RESULT validation' ejck/resumed.log | tail -n 1)
+n_ck=$(awk '/^read_restart/ {r = 1} r && /^  [0-9]+ atoms$/ {print $1; exit}' ejck/resumed.log)
+echo "eject, resumed from step 2000 ($n_ck atoms of $n0): $res_r"
+awk -v e="$(field "$res_t" ejected)" -v n="$n_ck" -v n0="$n0" 'BEGIN { exit !(e > 0 && n != "" && n < n0 && n > n0 - e) }' ||
+  { echo "FAIL: eject: the checkpoint holds $n_ck atoms of $n0, $(field "$res_t" ejected) deleted in all (none deleted before it?)"; status=1; }
+[ -n "$res_t" ] && [ "$res_r" = "$res_t" ] || { echo "FAIL: eject: the resumed run's RESULT differs from the through run's: $res_t"; status=1; }
+rc=0; (cd ejck && "$lmp" -in "$decks/validation/sand.in" "${ej[@]}" -var pmass 0.2 -var resume checkpoint.b.restart -screen none -log refused.log > /dev/null 2>&1) || rc=$?
+grep -q "the command differs from the checkpoint (./checkpoint.vars): $n_ck atoms in the restart file (checkpoint $n0; fewer: the first run deleted ejecta, give its -var eject)" ejck/refused.log && [ $rc -ne 0 ] ||
+  { echo "FAIL: resumed without -var eject was not refused (rc $rc)"; grep ERROR ejck/refused.log; status=1; }
 expect_error() {    # deck regex -var overrides...
   local deck=$1 regex=$2 rc=0; shift 2
   "$lmp" -in "$decks/validation/$deck.in" "$@" -var decks "$decks" -screen none -log err.log > err.out 2>&1 < /dev/null || rc=$?
