@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # decks/validation/concrete.in and sand.in: a tiny end-to-end shot of each
 # (every output file written, a RESULT with a positive DOP, the nose at rest
-# inside the target; the sand settled under gravity first), and every
-# refusal of a bad or contradictory variable
+# inside the target; the sand settled under gravity first), the ejecta cut
+# (-var eject, with a checkpoint and its resumption), and every refusal of a
+# bad or contradictory variable
 # (before any packing is made).
 #   test_validation.sh <lmp> <decks-dir>
 lmp=$1 decks=$2
