@@ -166,7 +166,7 @@ grep -Eq '^fix +shot all projectile .* damp 0.1 mu 0.1 ' sand/log.lammps || { ec
 ej=(-var decks "$decks" -var width 0.06 -var depth 0.35 -var core -1 -var dmin 0.006 -var dmax 0.01 -var v0 600
     -var plength 0.03 -var packdir "$work/packs" -var ncompact 4000 -var nrelax 1000 -var image no)
 mkdir -p keep cut
-(cd keep && "$lmp" -in "$decks/validation/sand.in" "${ej[@]}" -screen none -log log.lammps) ||
+(cd keep && "$lmp" -in "$decks/validation/sand.in" "${ej[@]}" -var eject 0 -screen none -log log.lammps) ||
   { echo "FAIL: sand.in (short cone, 600 m/s) failed"; tail -n 5 keep/log.lammps; status=1; }
 (cd cut && "$lmp" -in "$decks/validation/sand.in" "${ej[@]}" -var eject 0.04 -screen none -log log.lammps) ||
   { echo "FAIL: sand.in -var eject 0.04 failed"; tail -n 5 cut/log.lammps; status=1; }
@@ -201,7 +201,7 @@ echo "eject, resumed from step 2000 ($n_ck atoms of $n0): $res_r"
 awk -v e="$(field "$res_t" ejected)" -v n="$n_ck" -v n0="$n0" 'BEGIN { exit !(e > 0 && n != "" && n < n0 && n > n0 - e) }' ||
   { echo "FAIL: eject: the checkpoint holds $n_ck atoms of $n0, $(field "$res_t" ejected) deleted in all (none deleted before it?)"; status=1; }
 [ -n "$res_t" ] && [ "$res_r" = "$res_t" ] || { echo "FAIL: eject: the resumed run's RESULT differs from the through run's: $res_t"; status=1; }
-rc=0; (cd ejck && "$lmp" -in "$decks/validation/sand.in" "${ej[@]}" -var pmass 0.2 -var resume checkpoint.b.restart -screen none -log refused.log > /dev/null 2>&1) || rc=$?
+rc=0; (cd ejck && "$lmp" -in "$decks/validation/sand.in" "${ej[@]}" -var pmass 0.2 -var eject 0 -var resume checkpoint.b.restart -screen none -log refused.log > /dev/null 2>&1) || rc=$?
 grep -q "the command differs from the checkpoint (./checkpoint.vars): $n_ck atoms in the restart file (checkpoint $n0; fewer: the first run deleted ejecta, give its -var eject)" ejck/refused.log && [ $rc -ne 0 ] ||
   { echo "FAIL: resumed without -var eject was not refused (rc $rc)"; grep ERROR ejck/refused.log; status=1; }
 expect_error() {    # deck regex -var overrides...
@@ -252,7 +252,9 @@ expect_error concrete "core = 0.25 m leaves less than two coarse elements to the
 expect_error concrete "res quick: radius 0.60 m, depth 1.50 m, d 0.015-0.030 m, dtfac 0.2, v0 -5 m/s" -var v0 -5
 expect_error concrete "res paper: radius 0.915 m, depth 1.8 m, d 0.005-0.015 m, dtfac 0.1, v0 -5 m/s" -var res paper -var v0 -5
 expect_error concrete "core = 0.5 m leaves less than two coarse elements to the radius 0.60 m" -var core 0.5 -var coarse 2
-expect_error sand "res quick: width 0.6 m, depth 0.6 m, d 0.005-0.010 m, core 0.05 m, coarse 3, dtfac 0.1, v0 -5 m/s" -var v0 -5
+expect_error sand "res quick: width 0.6 m, depth 0.6 m, d 0.005-0.010 m, core 0.05 m, coarse 3, dtfac 0.1, v0 -5 m/s, eject 0.2 m" -var v0 -5
+# sand.in's default cut clears a longer projectile by itself: plength + dmax
+expect_error sand "dtfac 0.1, v0 -5 m/s, eject 0.31 m" -var v0 -5 -var plength 0.3
 expect_error sand "res paper: width 0.6 m, depth 1.7 m, d 0.002-0.004 m, core -1 m, coarse 1, dtfac 0.1, v0 -5 m/s" -var res paper -var v0 -5
 expect_error sand "core = 0.03 m needs coarse > 1 \(coarse = 1" -var core 0.03 -var coarse 1
 expect_error sand "coarse = 3 needs a fine core" -var core -1 -var coarse 3
