@@ -11,11 +11,16 @@
                          1 - w = (gc - kappa) / ((gc - 1) kappa), break at kappa >= gc,
                          gc = Gf d^2 / (2 Kn Xb^2)                    (S1)-(S3)
      macro -> micro      Eqs. (7)-(11) with d = r_i + r_j of each bond
+
+   compute() runs each bond through kinematics(), the failure law of its
+   type (mohr_bond_failure.h, chosen at bond_coeff), bond_force() (elastic
+   springs and damping) and apply_force()
 ------------------------------------------------------------------------- */
 
 #include "bond_bpm_mohr.h"
 
 #include "material.h"
+#include "mohr_bond_failure.h"
 #include "mohr_common.h"
 
 #include "atom.h"
@@ -135,19 +140,6 @@ inline double BondBPMMohr::reduced_mass(int i, int j) const
 }
 
 /* ----------------------------------------------------------------------
-   soften: ductility gc = Xc / Xb of one bond, Eq. (S1). A crack plane of
-   unit area is crossed by 4 / d^2 bonds (a face-centred cubic packing of
-   spacing d, (100) plane), each dissipating 0.5 Kn Xb Xc on its linear
-   softening branch: 4 / d^2 * 0.5 Kn Xb Xc = Gf  =>  Xc = Gf d^2 / (2 Kn Xb)
-------------------------------------------------------------------------- */
-
-inline double BondBPMMohr::soft_ratio(int t, int i, int j, double kn_b, double xb_b) const
-{
-  const double d = atom->radius[i] + atom->radius[j];
-  return gf[t] * d * d / (2.0 * kn_b * xb_b * xb_b);
-}
-
-/* ----------------------------------------------------------------------
    store reference length of a bond created after the first run, zero Xs
 ------------------------------------------------------------------------- */
 
@@ -207,6 +199,102 @@ void BondBPMMohr::store_data()
   fix_bond_history->post_neighbor();
 }
 
+/* ----------------------------------------------------------------------
+   the geometry and motion of bond i1-i2: its vector and unit normal (from
+   i2 to i1), the lever arms from each centre to the contact point (split in
+   proportion to the radii), and the contact point's relative velocity split
+   into its normal and tangential parts
+------------------------------------------------------------------------- */
+
+inline void BondBPMMohr::kinematics(int i1, int i2, BondKinematics &k) const
+{
+  double **x = atom->x;
+  k.del[0] = x[i1][0] - x[i2][0];
+  k.del[1] = x[i1][1] - x[i2][1];
+  k.del[2] = x[i1][2] - x[i2][2];
+  k.r = sqrt(k.del[0] * k.del[0] + k.del[1] * k.del[1] + k.del[2] * k.del[2]);
+  const double rinv = 1.0 / k.r;
+  for (int m = 0; m < 3; m++) k.n[m] = k.del[m] * rinv;
+
+  k.a1 = k.a2 = 0.5 * k.r;
+  if (atom->radius) {
+    const double *radius = atom->radius;
+    const double rfrac = k.r / (radius[i1] + radius[i2]);
+    k.a1 = rfrac * radius[i1];
+    k.a2 = rfrac * radius[i2];
+  }
+  double **omega = atom->omega;
+  k.vn = MohrCommon::tangential_velocity(atom->v[i1], atom->v[i2], rot_flag ? omega[i1] : nullptr,
+                                         rot_flag ? omega[i2] : nullptr, k.a1, k.a2, k.n, k.vt);
+}
+
+/* ----------------------------------------------------------------------
+   the force on i1 of an intact bond: normal spring along n and shear
+   spring, each with optional damping gamma = 2 beta sqrt(K m_eff). A
+   softened bond (keep < 1) carries keep x the tension, the shear and the
+   damping; compression is not softened (a closed crack bears load)   (S3)
+   f: the whole force, ft: its tangential part
+------------------------------------------------------------------------- */
+
+inline void BondBPMMohr::bond_force(int type, int i1, int i2, const BondKinematics &k,
+                                    const MohrBond::BondLoad &load, double kn_b, const double sv[3],
+                                    double keep, double f[3], double ft[3]) const
+{
+  const double keep_n = load.xn > 0.0 ? keep : 1.0;
+  double fnorm = -keep_n * load.fn;
+  for (int m = 0; m < 3; m++) ft[m] = -keep * load.ks * sv[m];
+  if (betan[type] > 0.0 || betat[type] > 0.0) {
+    const double meff = reduced_mass(i1, i2);
+    fnorm -= keep * 2.0 * betan[type] * sqrt(kn_b * meff) * k.vn;
+    const double gt = keep * 2.0 * betat[type] * sqrt(load.ks * meff);
+    for (int m = 0; m < 3; m++) ft[m] -= gt * k.vt[m];
+  }
+  for (int m = 0; m < 3; m++) f[m] = fnorm * k.n[m] + ft[m];
+}
+
+/* ----------------------------------------------------------------------
+   the bond's force on i1 and -force on i2 (where this rank owns them or
+   newton bond is on), and the torque of its tangential part about each
+   centre: T = (contact - centre) x F
+------------------------------------------------------------------------- */
+
+inline void BondBPMMohr::apply_force(int i1, int i2, int nlocal, int newton_bond,
+                                     const BondKinematics &k, const double f[3],
+                                     const double ft[3]) const
+{
+  double **fa = atom->f;
+  double **torque = atom->torque;
+  const double *n = k.n;
+  const double t[3] = {n[1] * ft[2] - n[2] * ft[1], n[2] * ft[0] - n[0] * ft[2],
+                       n[0] * ft[1] - n[1] * ft[0]};
+  if (newton_bond || i1 < nlocal) {
+    for (int m = 0; m < 3; m++) fa[i1][m] += f[m];
+    if (rot_flag)
+      for (int m = 0; m < 3; m++) torque[i1][m] -= k.a1 * t[m];
+  }
+  if (newton_bond || i2 < nlocal) {
+    for (int m = 0; m < 3; m++) fa[i2][m] -= f[m];
+    if (rot_flag)
+      for (int m = 0; m < 3; m++) torque[i2][m] -= k.a2 * t[m];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   a bond fails: its state for store/local (mode, Fn, |Fs|) and the counts
+   (on one rank only: the owner of i1, or every rank with newton bond on)
+------------------------------------------------------------------------- */
+
+inline void BondBPMMohr::record_break(int failure, const MohrBond::BondLoad &load, bool count)
+{
+  break_mode = failure;
+  break_fn = load.fn;
+  break_fs = load.ks * sqrt(load.s2);
+  if (count) {
+    nbroken_local[0] += 1.0;
+    nbroken_local[failure] += 1.0;
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 void BondBPMMohr::compute(int eflag, int vflag)
@@ -235,11 +323,6 @@ void BondBPMMohr::compute(int eflag, int vflag)
 
   ev_init(eflag, vflag);
 
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **torque = atom->torque;
   double *radius = atom->radius;
   tagint *tag = atom->tag;
   int **bondlist = neighbor->bondlist;
@@ -253,7 +336,7 @@ void BondBPMMohr::compute(int eflag, int vflag)
   double w2max = 0.0;
 
   for (int n = 0; n < nbondlist; n++) {
-    int type = bondlist[n][2];
+    const int type = bondlist[n][2];
     if (type <= 0) continue;
 
     // order by tag so both ranks of a split bond (newton off) compute identical numbers
@@ -267,165 +350,55 @@ void BondBPMMohr::compute(int eflag, int vflag)
 
     double kn_b, ks_b, xb_b, fs0_b, mup_b;
     bond_params(type, i1, i2, kn_b, ks_b, xb_b, fs0_b, mup_b);
+    if (advice) w2max = MAX(w2max, kn_b / reduced_mass(i1, i2));
 
-    const double delx = x[i1][0] - x[i2][0];
-    const double dely = x[i1][1] - x[i2][1];
-    const double delz = x[i1][2] - x[i2][2];
-    const double r = sqrt(delx * delx + dely * dely + delz * delz);
-    const double rinv = 1.0 / r;
-    const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
-
-    // normal spring: Xn = r - r0 (> 0 stretched), Fn = Kn Xn (tension positive)
-    const double xn = r - r0;
-    const double fn = kn_b * xn;
-
-    if (advice) {
-      const double w2 = kn_b / reduced_mass(i1, i2);
-      if (w2 > w2max) w2max = w2;
-    }
-
-    // lever arms from each centre to the contact point (split in proportion to radii)
-    double a1 = 0.5 * r, a2 = 0.5 * r;
-    if (radius) {
-      const double rfrac = r / (radius[i1] + radius[i2]);
-      a1 = rfrac * radius[i1];
-      a2 = rfrac * radius[i2];
-    }
-
-    // relative velocity of the contact point, split into normal and tangential parts
-    const double nv[3] = {nx, ny, nz};
-    double vt[3];
-    const double vn = MohrCommon::tangential_velocity(v[i1], v[i2], rot_flag ? omega[i1] : nullptr,
-                                                      rot_flag ? omega[i2] : nullptr, a1, a2, nv, vt);
-    const double vtx = vt[0], vty = vt[1], vtz = vt[2];
+    BondKinematics k;
+    kinematics(i1, i2, k);
 
     // shear displacement: rotate into the current contact plane keeping its
     // magnitude, then add this step's tangential displacement
     double sv[3] = {hist[1], hist[2], hist[3]};
-    if (shearupdate) MohrCommon::update_shear(sv, nv, vt, dt);
-    const double sx = sv[0], sy = sv[1], sz = sv[2];
-    const double s2 = sx * sx + sy * sy + sz * sz;
+    if (shearupdate) MohrCommon::update_shear(sv, k.n, k.vt, dt);
 
-    // failure: tension first (Xn > Xb), then Mohr-Coulomb shear, Eq. (5):
-    // |Fs| > Fs_max = Fs0 - mu_p Fn, compared squared (no sqrt per bond)
-    double keep = 1.0;    // soften: 1 - w of Eq. (S2), scales tension and shear
+    // the elastic state: normal spring Xn = r - r0 (> 0 stretched), Fn = Kn Xn
+    // (tension positive), the shear spring and the strength of Eq. (5)
+    MohrBond::BondLoad load;
+    load.xn = k.r - r0;
+    load.xb = xb_b;
+    load.fn = kn_b * load.xn;
+    load.ks = ks_b;
+    load.s2 = sv[0] * sv[0] + sv[1] * sv[1] + sv[2] * sv[2];
+    load.fsmax = fs0_b - mup_b * load.fn;
+
+    double keep = 1.0;
     if (break_flag) {
-      int failure = 0;
-      const double fsmax = fs0_b - mup_b * fn;
-      const bool over_t = xn > xb_b;
-      // evaluated only where the outcome needs it
-      auto over_s = [&]() {
-        return fsmax <= 0.0 ? s2 > 0.0 || fsmax < 0.0 : ks_b * ks_b * s2 > fsmax * fsmax;
-      };
-      const double gc = gf[type] > 0.0 ? soft_ratio(type, i1, i2, kn_b, xb_b) : 0.0;
-      if (gc > 1.0) {
-        // soften keyword: the overstress ratio g = max(Xn/Xb, |Fs|/Fs_max) of the
-        // elastic forces drives a damage w on a linear softening envelope:
-        //   kappa = max over time of g                                     (S2)
-        //   1 - w = (gc - kappa) / ((gc - 1) kappa) for kappa > 1,         (S2)
-        // so the force on the envelope falls linearly from the strength at g = 1
-        // to zero at g = gc, where the bond breaks; unloading is secant (S3)
-        double kappa = hist[4];
-        const bool shear = over_s();
-        if (over_t || shear) {
-          const double gt = xn / xb_b;
-          const double gs = !shear ? 0.0 : fsmax > 0.0 ? ks_b * sqrt(s2) / fsmax : INFINITY;
-          const double g = MAX(gt, gs);
-          if (!(g < gc))
-            failure = (gt >= gs) ? TENSION : SHEAR;
-          else if (g > kappa) {
-            kappa = g;
-            if (shearupdate) hist[4] = g;
-          }
-        }
-        if (!failure && kappa > 1.0) keep = (gc - kappa) / ((gc - 1.0) * kappa);
-      } else if (tau[type] <= 0.0) {
-        if (over_t)
-          failure = TENSION;
-        else if (over_s())
-          failure = SHEAR;
-      } else {
-        // rate keyword: a bond beyond its static strength breaks only once the
-        // overstress g = max(Xn/Xb, |Fs|/Fs_max) has lasted long enough,
-        //   dD/dt = (g - 1) / tau,  break at D >= 1 or at g > gmax        (R1)
-        // (for a constant stretch rate: strength factor 1 + sqrt(2 tau rate / eps_b))
-        const bool shear = over_s();
-        if (over_t || shear) {
-          const double gt = xn / xb_b;
-          const double gs = !shear ? 0.0 : fsmax > 0.0 ? ks_b * sqrt(s2) / fsmax : INFINITY;
-          const double g = MAX(gt, gs);
-          if (shearupdate && std::isfinite(g)) hist[4] += (g - 1.0) * dt / tau[type];
-          if (!std::isfinite(g) || hist[4] >= 1.0 || (gmax[type] > 0.0 && g > gmax[type]))
-            failure = (gt >= gs) ? TENSION : SHEAR;
-        }
-      }
-      if (failure) {
-        break_mode = failure;
-        break_fn = fn;
-        break_fs = ks_b * sqrt(s2);
-        if (newton_bond || i1 < nlocal) {
-          nbroken_local[0] += 1.0;
-          nbroken_local[failure] += 1.0;
-        }
+      const MohrBond::FailureLaw &law = laws[type];
+      const double gc = law.kind() == MohrBond::FailureLaw::SOFTEN
+          ? law.ductility(radius[i1] + radius[i2], kn_b, xb_b) : 0.0;
+      const MohrBond::Outcome o = law.step(load, gc, hist[4], shearupdate, dt);
+      if (o.failure) {
+        record_break(o.failure, load, i1 < nlocal || newton_bond);
         bondlist[n][2] = 0;
         process_broken(i1, i2);
         continue;
       }
+      keep = o.keep;
     }
 
     if (shearupdate) {
-      hist[1] = sx;
-      hist[2] = sy;
-      hist[3] = sz;
+      hist[1] = sv[0];
+      hist[2] = sv[1];
+      hist[3] = sv[2];
     }
 
-    // normal force on i1 along n, with optional damping gamma = 2 beta sqrt(K m_eff);
-    // a softened bond (keep < 1) carries keep x the tension, the shear and the
-    // damping; compression is not softened (a closed crack bears load)      (S3)
-    const double keep_n = xn > 0.0 ? keep : 1.0;
-    double fnorm = -keep_n * fn;
-    double ftx = -keep * ks_b * sx, fty = -keep * ks_b * sy, ftz = -keep * ks_b * sz;
-    if (betan[type] > 0.0 || betat[type] > 0.0) {
-      const double meff = reduced_mass(i1, i2);
-      fnorm -= keep * 2.0 * betan[type] * sqrt(kn_b * meff) * vn;
-      const double gt = keep * 2.0 * betat[type] * sqrt(ks_b * meff);
-      ftx -= gt * vtx;
-      fty -= gt * vty;
-      ftz -= gt * vtz;
-    }
-    const double fx = fnorm * nx + ftx;
-    const double fy = fnorm * ny + fty;
-    const double fz = fnorm * nz + ftz;
-
-    // torque of the tangential force about each centre: T = (contact - centre) x F
-    const double tx = ny * ftz - nz * fty;
-    const double ty = nz * ftx - nx * ftz;
-    const double tz = nx * fty - ny * ftx;
-
-    if (newton_bond || i1 < nlocal) {
-      f[i1][0] += fx;
-      f[i1][1] += fy;
-      f[i1][2] += fz;
-      if (rot_flag) {
-        torque[i1][0] -= a1 * tx;
-        torque[i1][1] -= a1 * ty;
-        torque[i1][2] -= a1 * tz;
-      }
-    }
-    if (newton_bond || i2 < nlocal) {
-      f[i2][0] -= fx;
-      f[i2][1] -= fy;
-      f[i2][2] -= fz;
-      if (rot_flag) {
-        torque[i2][0] -= a2 * tx;
-        torque[i2][1] -= a2 * ty;
-        torque[i2][2] -= a2 * tz;
-      }
-    }
+    double fb[3], ft[3];
+    bond_force(type, i1, i2, k, load, kn_b, sv, keep, fb, ft);
+    apply_force(i1, i2, nlocal, newton_bond, k, fb, ft);
 
     if (evflag) {
-      const double ebond = 0.5 * keep_n * kn_b * xn * xn + 0.5 * keep * ks_b * s2;
-      ev_tally_xyz(i1, i2, nlocal, newton_bond, ebond, fx, fy, fz, delx, dely, delz);
+      const double keep_n = load.xn > 0.0 ? keep : 1.0;
+      const double ebond = 0.5 * keep_n * kn_b * load.xn * load.xn + 0.5 * keep * ks_b * load.s2;
+      ev_tally_xyz(i1, i2, nlocal, newton_bond, ebond, fb[0], fb[1], fb[2], k.del[0], k.del[1], k.del[2]);
     }
   }
 
@@ -598,6 +571,9 @@ void BondBPMMohr::init_style()
 
   rot_flag = (atom->omega_flag && atom->torque_flag) ? 1 : 0;
   sync_counts();
+  laws.assign(atom->nbondtypes + 1, MohrBond::FailureLaw());
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    if (setflag[i]) laws[i] = MohrBond::FailureLaw::from_keywords(tau[i], gmax[i], gf[i]);
 
   // room in the exchange buffers for one migrating atom. Comm and Irregular
   // keep only BUFEXTRA (1024 doubles) plus the fixes' maxexchange beyond
@@ -847,10 +823,8 @@ double BondBPMMohr::single(int type, double rsq, int i, int j, double &fforce)
   const double xn = r - r0;
   // soften: the stored damage of Eq. (S2) (the force between steps, as compute())
   double keep = 1.0;
-  if (break_flag && gf[type] > 0.0 && kappa > 1.0) {
-    const double gc = soft_ratio(type, i, j, kn_b, xb_b);
-    if (gc > 1.0) keep = MAX(0.0, (gc - kappa) / ((gc - 1.0) * kappa));
-  }
+  if (break_flag && laws[type].kind() == MohrBond::FailureLaw::SOFTEN)
+    keep = MohrBond::FailureLaw::kept(laws[type].ductility(atom->radius[i] + atom->radius[j], kn_b, xb_b), kappa);
   const double keep_n = xn > 0.0 ? keep : 1.0;
   fforce = -keep_n * kn_b * xn / r;
   const double s2 = sx * sx + sy * sy + sz * sz;

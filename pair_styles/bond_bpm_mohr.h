@@ -14,6 +14,7 @@ BondStyle(bpm/mohr,BondBPMMohr);
 #define LMP_BOND_BPM_MOHR_H
 
 #include "bond_bpm.h"
+#include "mohr_bond_failure.h"
 
 #include <string>
 #include <vector>
@@ -22,7 +23,7 @@ namespace LAMMPS_NS {
 
 class BondBPMMohr : public BondBPM {
  public:
-  enum Failure { TENSION = 1, SHEAR = 2 };
+  enum Failure { TENSION = MohrBond::TENSION, SHEAR = MohrBond::SHEAR };
 
   BondBPMMohr(class LAMMPS *);
   ~BondBPMMohr() override;
@@ -60,7 +61,23 @@ class BondBPMMohr : public BondBPM {
   double store_bond(int, int, int);
   void bond_params(int, int, int, double &, double &, double &, double &, double &) const;
   double reduced_mass(int, int) const;
-  double soft_ratio(int, int, int, double, double) const;
+
+  // the failure law of each bond type (index 1..nbondtypes), made by
+  // init_style from tau, gmax and gf
+  std::vector<MohrBond::FailureLaw> laws;
+
+  // the per-bond kernels of compute()
+  struct BondKinematics {
+    double del[3];        // x_i1 - x_i2
+    double r, n[3];       // its length and unit vector
+    double a1, a2;        // lever arms from each centre to the contact point
+    double vn, vt[3];     // contact point's relative normal speed, tangential velocity
+  };
+  void kinematics(int, int, BondKinematics &) const;
+  void bond_force(int, int, int, const BondKinematics &, const MohrBond::BondLoad &, double,
+                  const double[3], double, double[3], double[3]) const;
+  void apply_force(int, int, int, int, const BondKinematics &, const double[3], const double[3]) const;
+  void record_break(int, const MohrBond::BondLoad &, bool);
   void timestep_advice();
   void sync_counts();
 
