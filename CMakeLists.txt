@@ -36,7 +36,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # core library: physics and geometry shared by styles and tools (no LAMMPS)
 add_library(runwaydem_core STATIC
   src/material.cpp
-  src/projectile_geometry.cpp)
+  src/projectile_geometry.cpp
+  src/projectile_spec.cpp)
 target_include_directories(runwaydem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(runwaydem_core PRIVATE -Wall -Wextra)
 

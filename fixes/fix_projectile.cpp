@@ -15,6 +15,8 @@
 #include "fix_projectile.h"
 #include "fix_restart_forces.h"
 
+#include "projectile_spec.h"
+
 #include "mohr_contact_model.h"
 
 #include "atom.h"
@@ -54,8 +56,6 @@ FixProjectile::FixProjectile(LAMMPS *lmp, int narg, char **arg) :
     stop_vmin(0.0), stop_depth(0.0), grid_inv(0.0), grid_nlocal(-1), rmax_local(0.0),
     grid_built(false), contact_model(nullptr), time_contact(0.0)
 {
-  if (narg < 4) error->all(FLERR, "Illegal fix projectile command: missing keywords");
-
   scalar_flag = 1;
   vector_flag = 1;
   size_vector = NVECTOR;
@@ -66,251 +66,57 @@ FixProjectile::FixProjectile(LAMMPS *lmp, int narg, char **arg) :
   dynamic_group_allow = 0;
   nevery = 1;
 
-  enum { NONE, OGIVE, CONE_ANGLE, CONE_LENGTH, FLAT, HEMI } nose = NONE;
-  double crh = 0.0, cone_val = 0.0, caliber = -1.0, length = -1.0;
-  double mass_user = -1.0, density = -1.0, wall = 0.0;
-  bool tip_set = false, surface_set = false, veldir_set = false, omega_set = false;
-  double tip[3] = {0, 0, 0}, dir[3] = {0, 0, -1}, veldir[3] = {0, 0, 0}, om0[3] = {0, 0, 0};
-  double speed = 0.0;
-
-  auto need = [&](int iarg, int n, const char *kw) {
-    if (iarg + n >= narg)
-      error->all(FLERR, "Illegal fix projectile command: keyword {} needs {} value(s)", kw, n);
-  };
-  auto num = [&](int k) { return utils::numeric(FLERR, arg[k], false, lmp); };
-
-  int iarg = 3;
-  while (iarg < narg) {
-    const std::string kw = arg[iarg];
-    if (kw == "nose") {
-      need(iarg, 1, "nose");
-      const std::string kind = arg[iarg + 1];
-      if (kind == "ogive") {
-        need(iarg, 2, "nose ogive");
-        nose = OGIVE;
-        crh = num(iarg + 2);
-        iarg += 3;
-      } else if (kind == "cone") {
-        need(iarg, 3, "nose cone");
-        const std::string how = arg[iarg + 2];
-        if (how == "angle")
-          nose = CONE_ANGLE;
-        else if (how == "length")
-          nose = CONE_LENGTH;
-        else
-          error->all(FLERR, "Illegal fix projectile command: nose cone needs 'angle' or 'length', not '{}'", how);
-        cone_val = num(iarg + 3);
-        iarg += 4;
-      } else if (kind == "flat") {
-        nose = FLAT;
-        iarg += 2;
-      } else if (kind == "hemisphere") {
-        nose = HEMI;
-        iarg += 2;
-      } else
-        error->all(FLERR, "Illegal fix projectile command: unknown nose '{}' (ogive, cone, flat, hemisphere)", kind);
-    } else if (kw == "caliber") {
-      need(iarg, 1, "caliber");
-      caliber = num(iarg + 1);
-      iarg += 2;
-    } else if (kw == "length") {
-      need(iarg, 1, "length");
-      length = num(iarg + 1);
-      iarg += 2;
-    } else if (kw == "mass") {
-      need(iarg, 1, "mass");
-      mass_user = num(iarg + 1);
-      if (mass_user <= 0.0) error->all(FLERR, "Illegal fix projectile command: mass {} must be > 0", mass_user);
-      iarg += 2;
-    } else if (kw == "density") {
-      need(iarg, 1, "density");
-      density = num(iarg + 1);
-      if (density <= 0.0) error->all(FLERR, "Illegal fix projectile command: density {} must be > 0", density);
-      iarg += 2;
-    } else if (kw == "wall") {
-      need(iarg, 1, "wall");
-      wall = num(iarg + 1);
-      if (wall <= 0.0) error->all(FLERR, "Illegal fix projectile command: wall thickness {} must be > 0", wall);
-      iarg += 2;
-    } else if (kw == "tip") {
-      need(iarg, 3, "tip");
-      for (int k = 0; k < 3; k++) tip[k] = num(iarg + 1 + k);
-      tip_set = true;
-      iarg += 4;
-    } else if (kw == "dir") {
-      need(iarg, 3, "dir");
-      for (int k = 0; k < 3; k++) dir[k] = num(iarg + 1 + k);
-      iarg += 4;
-    } else if (kw == "veldir") {
-      need(iarg, 3, "veldir");
-      for (int k = 0; k < 3; k++) veldir[k] = num(iarg + 1 + k);
-      veldir_set = true;
-      iarg += 4;
-    } else if (kw == "vel") {
-      need(iarg, 1, "vel");
-      speed = num(iarg + 1);
-      iarg += 2;
-    } else if (kw == "drive") {
-      need(iarg, 1, "drive");
-      drive = utils::logical(FLERR, arg[iarg + 1], false, lmp);
-      iarg += 2;
-    } else if (kw == "omega") {
-      need(iarg, 3, "omega");
-      for (int k = 0; k < 3; k++) om0[k] = num(iarg + 1 + k);
-      omega_set = true;
-      iarg += 4;
-    } else if (kw == "dof") {
-      need(iarg, 1, "dof");
-      dof = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (dof != 1 && dof != 6) error->all(FLERR, "Illegal fix projectile command: dof {} must be 1 or 6", dof);
-      iarg += 2;
-    } else if (kw == "symmetry") {
-      need(iarg, 1, "symmetry");
-      const std::string how = arg[iarg + 1];
-      if (how == "none")
-        nsym = 1;
-      else if (how == "half")
-        nsym = 2;
-      else if (how == "quarter")
-        nsym = 4;
-      else
-        error->all(FLERR, "Illegal fix projectile command: symmetry '{}' must be none, half or quarter", how);
-      iarg += 2;
-    } else if (kw == "kn") {
-      need(iarg, 1, "kn");
-      kn_user = num(iarg + 1);
-      if (kn_user <= 0.0) error->all(FLERR, "Illegal fix projectile command: kn {} must be > 0", kn_user);
-      iarg += 2;
-    } else if (kw == "damp") {
-      need(iarg, 1, "damp");
-      beta = num(iarg + 1);
-      if (beta < 0.0 || beta >= 1.0)
-        error->all(FLERR, "Illegal fix projectile command: damping ratio {} must be in [0, 1)", beta);
-      iarg += 2;
-    } else if (kw == "mu") {
-      need(iarg, 1, "mu");
-      mu_fric = num(iarg + 1);
-      if (mu_fric < 0.0) error->all(FLERR, "Illegal fix projectile command: friction mu {} must be >= 0", mu_fric);
-      iarg += 2;
-    } else if (kw == "vslip") {
-      need(iarg, 1, "vslip");
-      vslip = num(iarg + 1);
-      if (vslip <= 0.0) error->all(FLERR, "Illegal fix projectile command: vslip {} must be > 0", vslip);
-      iarg += 2;
-    } else if (kw == "gravity") {
-      need(iarg, 3, "gravity");
-      for (int k = 0; k < 3; k++) gvec[k] = num(iarg + 1 + k);
-      gravity_flag = 1;
-      iarg += 4;
-    } else if (kw == "surface") {
-      need(iarg, 3, "surface");
-      for (int k = 0; k < 3; k++) surface[k] = num(iarg + 1 + k);
-      surface_set = true;
-      iarg += 4;
-    } else if (kw == "plane") {
-      need(iarg, 2, "plane");
-      plane_flag = 1;
-      plane_depth = num(iarg + 1);
-      const std::string ref = arg[iarg + 2];
-      if (ref == "tip")
-        plane_ref = TIP;
-      else if (ref == "com")
-        plane_ref = COM;
-      else if (ref == "tail")
-        plane_ref = TAIL;
-      else
-        error->all(FLERR, "Illegal fix projectile command: plane reference '{}' must be tip, com or tail", ref);
-      iarg += 3;
-    } else if (kw == "stop") {
-      need(iarg, 1, "stop");
-      const std::string how = arg[iarg + 1];
-      if (how == "rest") {
-        need(iarg, 2, "stop rest");
-        stop_rest = 1;
-        stop_vmin = num(iarg + 2);
-        if (stop_vmin <= 0.0) error->all(FLERR, "Illegal fix projectile command: stop rest speed {} must be > 0", stop_vmin);
-        iarg += 3;
-      } else if (how == "rebound") {
-        stop_rebound = 1;
-        iarg += 2;
-      } else if (how == "depth") {
-        need(iarg, 2, "stop depth");
-        stop_depth_flag = 1;
-        stop_depth = num(iarg + 2);
-        iarg += 3;
-      } else
-        error->all(FLERR, "Illegal fix projectile command: stop '{}' must be rest, rebound or depth", how);
-    } else
-      error->all(FLERR, "Illegal fix projectile command: unknown keyword '{}'", kw);
+  // the keywords, parsed and checked by the core (src/projectile_spec.h)
+  runwaydem::ProjectileSpec spec;
+  runwaydem::ProjectileBody body;
+  try {
+    spec = runwaydem::parse_projectile(std::vector<std::string>(arg + 3, arg + narg));
+    body = runwaydem::make_projectile_body(spec);
+  } catch (const runwaydem::SpecError &e) {
+    error->all(FLERR, "Illegal fix projectile command: {}", e.what());
   }
+  apply_spec(spec, body);
+}
 
-  // ---- shape
-  if (nose == NONE) error->all(FLERR, "Illegal fix projectile command: nose is required");
-  if (caliber < 0.0) error->all(FLERR, "Illegal fix projectile command: caliber is required");
-  if (length < 0.0) error->all(FLERR, "Illegal fix projectile command: length is required");
-  std::string msg;
-  switch (nose) {
-    case OGIVE: msg = shape.set_ogive(caliber, length, crh); break;
-    case CONE_ANGLE: msg = shape.set_cone(caliber, length, cone_val, 0.0); break;
-    case CONE_LENGTH:
-      if (cone_val <= 0.0) msg = "cone nose length " + std::to_string(cone_val) + " must be > 0";
-      else msg = shape.set_cone(caliber, length, 0.0, cone_val);
-      break;
-    case FLAT: msg = shape.set_flat(caliber, length); break;
-    case HEMI: msg = shape.set_hemisphere(caliber, length); break;
-    default: break;
-  }
-  if (!msg.empty()) error->all(FLERR, "Illegal fix projectile command: {}", msg);
+/* ----------------------------------------------------------------------
+   the fix's state from its checked specification: shape, mass and
+   inertia, contact law, outputs and stops, the body's initial position,
+   velocity and spin
+------------------------------------------------------------------------- */
 
-  // ---- mass and inertia: from density (and wall), or the given mass with the
-  //      inertia of a uniform body of that shape scaled to it
-  if (mass_user > 0.0 && density > 0.0)
-    error->all(FLERR, "Illegal fix projectile command: give mass or density, not both");
-  if (mass_user <= 0.0 && density <= 0.0)
-    error->all(FLERR, "Illegal fix projectile command: mass or density is required");
-  if (wall > 0.0 && density <= 0.0)
-    error->all(FLERR, "Illegal fix projectile command: wall needs density (the mass follows from both)");
-  if (wall >= shape.radius())
-    error->all(FLERR, "Illegal fix projectile command: wall thickness {} must be below the radius {}", wall,
-               shape.radius());
-  mprops = shape.mass_properties(density > 0.0 ? density : 1.0, wall);
-  if (mass_user > 0.0) {
-    const double scale = mass_user / mprops.mass;
-    mprops.mass = mass_user;
-    mprops.i_axial *= scale;
-    mprops.i_transverse *= scale;
-  }
+void FixProjectile::apply_spec(const runwaydem::ProjectileSpec &spec, const runwaydem::ProjectileBody &body)
+{
+  shape = body.shape;
+  mprops = body.mass;
   mass = mprops.mass;
   inertia[0] = mprops.i_axial;
   inertia[1] = inertia[2] = mprops.i_transverse;
+  dof = spec.dof;
+  drive = spec.drive ? 1 : 0;
+  nsym = spec.nsym;
 
-  // ---- initial state
-  if (!tip_set) error->all(FLERR, "Illegal fix projectile command: tip x y z is required");
-  const double dlen = sqrt(MathExtra::dot3(dir, dir));
-  if (dlen == 0.0) error->all(FLERR, "Illegal fix projectile command: dir has zero length");
-  for (int k = 0; k < 3; k++) axis0[k] = axis[k] = dir[k] / dlen;
-  if (drive && dof != 1)
-    error->all(FLERR, "Illegal fix projectile command: drive yes needs dof 1 (the velocity is held along the axis)");
-  if (drive && speed <= 0.0)
-    error->all(FLERR, "Illegal fix projectile command: drive yes needs vel > 0 (got {})", speed);
-  if (dof == 1 && (veldir_set || omega_set))
-    error->all(FLERR, "Illegal fix projectile command: veldir and omega need dof 6");
-  if (nsym > 1 && dof != 1)
-    error->all(FLERR, "Illegal fix projectile command: symmetry {} needs dof 1 (a sector of the target cannot "
-                      "balance lateral forces or torques)", nsym == 2 ? "half" : "quarter");
-  double vd[3] = {axis0[0], axis0[1], axis0[2]};
-  if (veldir_set) {
-    const double vlen = sqrt(MathExtra::dot3(veldir, veldir));
-    if (vlen == 0.0) error->all(FLERR, "Illegal fix projectile command: veldir has zero length");
-    for (int k = 0; k < 3; k++) vd[k] = veldir[k] / vlen;
-  }
+  kn_user = spec.kn;
+  beta = spec.damp;
+  mu_fric = spec.mu;
+  vslip = spec.vslip;
+  gravity_flag = spec.gravity ? 1 : 0;
+  plane_flag = spec.plane ? 1 : 0;
+  plane_depth = spec.plane_depth;
+  plane_ref = spec.plane_ref;
+  stop_rest = spec.stop_rest ? 1 : 0;
+  stop_vmin = spec.stop_vmin;
+  stop_rebound = spec.stop_rebound ? 1 : 0;
+  stop_depth_flag = spec.stop_depth ? 1 : 0;
+  stop_depth = spec.stop_depth_value;
+
   for (int k = 0; k < 3; k++) {
-    xcm[k] = tip[k] - mprops.s_com * axis0[k];
-    vcm[k] = speed * vd[k];
-    omega[k] = om0[k];
+    gvec[k] = spec.gvec[k];
+    surface[k] = spec.surface[k];
+    axis0[k] = axis[k] = body.axis[k];
+    xcm[k] = spec.tip[k] - mprops.s_com * axis0[k];
+    vcm[k] = spec.speed * body.veldir[k];
+    omega[k] = spec.omega[k];
   }
-  if (!surface_set)
-    for (int k = 0; k < 3; k++) surface[k] = tip[k];
 
   // body frame: x along the axis; quaternion from the space-frame axes
   double ey[3], ez[3], trial[3] = {1.0, 0.0, 0.0};

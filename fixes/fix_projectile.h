@@ -16,6 +16,7 @@ FixStyle(projectile,FixProjectile);
 
 #include "fix.h"
 #include "projectile_geometry.h"
+#include "projectile_spec.h"
 
 #include <vector>
 
@@ -96,6 +97,7 @@ class FixProjectile : public Fix {
   void point(int which, double *p) const;
   double depth_of(const double *p) const;
   void contact_forces();
+  void apply_spec(const runwaydem::ProjectileSpec &, const runwaydem::ProjectileBody &);
 };
 
 }    // namespace LAMMPS_NS

@@ -17,6 +17,8 @@ function(runwaydem_unit_test name lib)
 endfunction()
 runwaydem_unit_test(material runwaydem_core)
 runwaydem_unit_test(projectile_geometry runwaydem_core)
+# fix projectile's keywords parsed and checked without LAMMPS
+runwaydem_unit_test(projectile_spec runwaydem_core)
 # bpm/mohr's failure laws (header-only, no LAMMPS) on hand-computed bonds
 runwaydem_unit_test(bond_failure runwaydem_core)
 target_include_directories(test_bond_failure PRIVATE ${CMAKE_SOURCE_DIR}/pair_styles)

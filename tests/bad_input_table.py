@@ -6,7 +6,7 @@ commands, decks and tools, and the tests that trigger it.
 
 Sources scanned: error->all/one(FLERR, "...") in pair_styles/ and fixes/,
 'ERROR: ...' prints of the decks (decks/**/*.in), InputError("...") and CLI11
-checks in tools/. A message counts as tested when a string literal of a test
+checks in tools/, fail("...") in src/ (the core's SpecError). A message counts as tested when a string literal of a test
 source (tests/*.cpp, tests/*.sh, tests/CMakeLists.txt) with at least 10
 literal characters occurs in it, the literal's numbers and quoted words
 standing for the message's {} placeholders, and at least 2 characters of
@@ -35,9 +35,11 @@ def sources():
             m = re.search(r"print '(ERROR: [^']*)'", line)
             if m:
                 out.append((os.path.relpath(f, ROOT), i, m.group(1)))
-    for f in sorted(glob.glob(os.path.join(ROOT, 'tools', '*.cpp')) + glob.glob(os.path.join(ROOT, 'tools', 'lib', '*.cpp'))):
+    # tools: InputError(...); the core (src/): fail(...), a SpecError the style reports
+    for f in sorted(glob.glob(os.path.join(ROOT, 'tools', '*.cpp')) + glob.glob(os.path.join(ROOT, 'tools', 'lib', '*.cpp'))
+                    + glob.glob(os.path.join(ROOT, 'src', '*.cpp'))):
         text = open(f).read()
-        for m in re.finditer(r'InputError\(\s*((?:[^;])*?)\)\s*;', text):
+        for m in re.finditer(r'(?:InputError|\bfail)\(\s*((?:[^;])*?)\)\s*;', text):
             expr = m.group(1).strip()
             lits = re.findall(r'"((?:[^"\\]|\\.)*)"', expr)
             if lits:
