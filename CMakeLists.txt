@@ -59,7 +59,7 @@ target_link_libraries(runwaydem_styles PUBLIC runwaydem_core MPI::MPI_CXX)
 set_target_properties(runwaydem_styles PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 # the plugin: `plugin load runwaydemplugin.so` in any LAMMPS >= 4Feb2025 built with PLUGIN
-add_library(runwaydemplugin MODULE src/runwaydem_plugin.cpp $<TARGET_OBJECTS:runwaydem_styles>)
+add_library(runwaydemplugin MODULE plugin/runwaydem_plugin.cpp $<TARGET_OBJECTS:runwaydem_styles>)
 target_link_libraries(runwaydemplugin PRIVATE runwaydem_styles runwaydem_core)
 set_target_properties(runwaydemplugin PROPERTIES
   PREFIX "" SUFFIX ".so"
@@ -67,13 +67,13 @@ set_target_properties(runwaydemplugin PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins)
 
 # the project's lmp: stock driver that loads the plugin at start-up
-add_executable(lmp src/lmp_main.cpp)
+add_executable(lmp plugin/lmp_main.cpp)
 target_link_libraries(lmp PRIVATE LAMMPS::lammps MPI::MPI_CXX)
 target_include_directories(lmp PRIVATE ${LAMMPS_HEADER_DIRS})
 # installed, lmp finds liblammps beside the plugin (lib/runwaydem), not in the cache
 set_target_properties(lmp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
   BUILD_RPATH "${LAMMPS_STOCK_DIR}/install/lib" INSTALL_RPATH "$ORIGIN/../lib/runwaydem")
-# the build tree's lmp falls back to the source decks (src/lmp_main.cpp: decks_dir)
+# the build tree's lmp falls back to the source decks (plugin/lmp_main.cpp: decks_dir)
 target_compile_definitions(lmp PRIVATE RUNWAYDEM_SOURCE_DECKS="${CMAKE_SOURCE_DIR}/decks")
 add_dependencies(lmp runwaydemplugin)
 

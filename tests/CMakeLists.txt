@@ -58,6 +58,15 @@ runwaydem_unit_test(surrogate runwaydem_post)
 target_compile_definitions(test_surrogate PRIVATE RUNWAYDEM_DATA_DIR="${CMAKE_SOURCE_DIR}/decks/data")
 set_tests_properties(surrogate PROPERTIES TIMEOUT 600)
 
+# the styles as a LAMMPS package folder (cmake/lammps-package.sh): each source
+# compiles flat with only the stock LAMMPS headers; the core includes no style
+add_test(NAME lammps_package
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh ${CMAKE_CXX_COMPILER}
+          "-I$<JOIN:${LAMMPS_HEADER_DIRS};$<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_INCLUDE_DIRECTORIES>;${MPI_CXX_INCLUDE_DIRS},;-I>"
+          "-D$<JOIN:$<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_COMPILE_DEFINITIONS>,;-D>"
+  COMMAND_EXPAND_LISTS)
+set_tests_properties(lammps_package PROPERTIES PASS_REGULAR_EXPRESSION "PASS: 7 styles")
+
 # in-process LAMMPS tests of the styles (the plugin is loaded via LAMMPS_PLUGIN_PATH)
 function(runwaydem_style_test name)
   add_executable(${name} ${ARGN} mpi_gtest_main.cpp)
