@@ -47,13 +47,15 @@ using MohrCommon::MICRO;
 static constexpr double EPSILON = 1e-10;
 static constexpr double BIG = 1e300;
 static constexpr double DT_FRACTION = 0.2;    // recommended dt = 0.2 sqrt(m_eff / Kn)_min
+// restart layout: -2 adds shearcap's gs to the coefficients
+static constexpr int RESTART_LAYOUT = -2;
 
 /* ---------------------------------------------------------------------- */
 
 BondBPMMohr::BondBPMMohr(LAMMPS *_lmp) :
     BondBPM(_lmp), mode(nullptr), kn(nullptr), ks(nullptr), xb(nullptr), fs0(nullptr),
     mup(nullptr), E(nullptr), nu(nullptr), ft(nullptr), fc(nullptr), mu(nullptr),
-    betan(nullptr), betat(nullptr), tau(nullptr), gmax(nullptr), gf(nullptr)
+    betan(nullptr), betat(nullptr), tau(nullptr), gmax(nullptr), gmaxs(nullptr), gf(nullptr)
 {
   partial_flag = 1;
   writedata = 1;
@@ -97,6 +99,7 @@ BondBPMMohr::~BondBPMMohr()
     memory->destroy(betat);
     memory->destroy(tau);
     memory->destroy(gmax);
+    memory->destroy(gmaxs);
     memory->destroy(gf);
   }
 }
@@ -466,6 +469,7 @@ void BondBPMMohr::allocate()
   memory->create(betat, np1, "bond:betat");
   memory->create(tau, np1, "bond:tau");
   memory->create(gmax, np1, "bond:gmax");
+  memory->create(gmaxs, np1, "bond:gmaxs");
   memory->create(gf, np1, "bond:gf");
   for (int i = 1; i < np1; i++) {
     setflag[i] = 0;
@@ -473,13 +477,13 @@ void BondBPMMohr::allocate()
     kn[i] = ks[i] = xb[i] = fs0[i] = mup[i] = 0.0;
     E[i] = nu[i] = ft[i] = fc[i] = mu[i] = 0.0;
     betan[i] = betat[i] = 0.0;
-    tau[i] = gmax[i] = gf[i] = 0.0;
+    tau[i] = gmax[i] = gmaxs[i] = gf[i] = 0.0;
   }
 }
 
 /* ----------------------------------------------------------------------
-   bond_coeff N micro Kn Ks Xb Fs0 mu_p [damp beta_n beta_t] [rate tau gmax | soften Gf]
-   bond_coeff N macro E nu ft fc mu     [damp beta_n beta_t] [rate tau gmax | soften Gf]
+   bond_coeff N micro Kn Ks Xb Fs0 mu_p [damp beta_n beta_t] [rate tau gmax [shearcap gs] | soften Gf]
+   bond_coeff N macro E nu ft fc mu     [damp beta_n beta_t] [rate tau gmax [shearcap gs] | soften Gf]
 ------------------------------------------------------------------------- */
 
 void BondBPMMohr::coeff(int narg, char **arg)
@@ -543,6 +547,7 @@ void BondBPMMohr::coeff(int narg, char **arg)
     betat[i] = bt;
     tau[i] = c.tau;
     gmax[i] = c.gmax;
+    gmaxs[i] = c.gmax_shear;
     gf[i] = c.gf;
     setflag[i] = 1;
     count++;
@@ -573,7 +578,7 @@ void BondBPMMohr::init_style()
   sync_counts();
   laws.assign(atom->nbondtypes + 1, MohrBond::FailureLaw());
   for (int i = 1; i <= atom->nbondtypes; i++)
-    if (setflag[i]) laws[i] = MohrBond::FailureLaw::from_keywords(tau[i], gmax[i], gf[i]);
+    if (setflag[i]) laws[i] = MohrBond::FailureLaw::from_keywords(tau[i], gmax[i], gf[i], gmaxs[i]);
 
   // room in the exchange buffers for one migrating atom. Comm and Irregular
   // keep only BUFEXTRA (1024 doubles) plus the fixes' maxexchange beyond
@@ -703,12 +708,15 @@ void BondBPMMohr::pack_fs(int n, int, int)
 void BondBPMMohr::write_restart(FILE *fp)
 {
   BondBPM::write_restart(fp);
+  // the layout of what follows (RESTART_LAYOUT, negative: the files of an
+  // older layout hold break_flag, 0 or 1, in its place)
+  fwrite(&RESTART_LAYOUT, sizeof(int), 1, fp);
   // BondBPM keeps only overlay/pair; without break_flag a restarted 'break no'
   // bond would break again (and refuse newton bond on)
   fwrite(&break_flag, sizeof(int), 1, fp);
   const int nt = atom->nbondtypes;
   fwrite(&mode[1], sizeof(int), nt, fp);
-  for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax, gf})
+  for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax, gmaxs, gf})
     fwrite(&a[1], sizeof(double), nt, fp);
   fwrite(nbroken_global, sizeof(double), 3, fp);
   // the style's arguments (store/local and its values among them), each as
@@ -729,10 +737,16 @@ void BondBPMMohr::read_restart(FILE *fp)
   BondBPM::read_restart(fp);
   allocate();
   const int nt = atom->nbondtypes;
+  int layout = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &layout, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&layout, 1, MPI_INT, 0, world);
+  if (layout != RESTART_LAYOUT)
+    error->all(FLERR, "Bond bpm/mohr: the restart file holds another layout of its coefficients (written by an "
+               "older runwaydem); rerun from the start");
   if (comm->me == 0) {
     utils::sfread(FLERR, &break_flag, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &mode[1], sizeof(int), nt, fp, nullptr, error);
-    for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax, gf})
+    for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax, gmaxs, gf})
       utils::sfread(FLERR, &a[1], sizeof(double), nt, fp, nullptr, error);
     utils::sfread(FLERR, nbroken_local, sizeof(double), 3, fp, nullptr, error);
   } else {
@@ -740,7 +754,7 @@ void BondBPMMohr::read_restart(FILE *fp)
   }
   MPI_Bcast(&break_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&mode[1], nt, MPI_INT, 0, world);
-  for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax, gf})
+  for (double *a : {kn, ks, xb, fs0, mup, E, nu, ft, fc, mu, betan, betat, tau, gmax, gmaxs, gf})
     MPI_Bcast(&a[1], nt, MPI_DOUBLE, 0, world);
   for (int i = 1; i <= nt; i++) setflag[i] = 1;
 
@@ -792,6 +806,7 @@ void BondBPMMohr::write_data(FILE *fp)
       fprintf(fp, "%d micro %.15g %.15g %.15g %.15g %.15g damp %.15g %.15g", i, kn[i], ks[i], xb[i],
               fs0[i], mup[i], betan[i], betat[i]);
     if (tau[i] > 0.0) fprintf(fp, " rate %.15g %.15g", tau[i], gmax[i]);
+    if (tau[i] > 0.0 && gmaxs[i] > 0.0) fprintf(fp, " shearcap %.15g", gmaxs[i]);
     if (gf[i] > 0.0) fprintf(fp, " soften %.15g", gf[i]);
     fprintf(fp, "\n");
   }
@@ -848,6 +863,7 @@ void *BondBPMMohr::extract(const char *str, int &dim)
   if (strcmp(str, "mode") == 0) return (void *) mode;
   if (strcmp(str, "tau") == 0) return (void *) tau;
   if (strcmp(str, "gmax") == 0) return (void *) gmax;
+  if (strcmp(str, "gmaxs") == 0) return (void *) gmaxs;
   if (strcmp(str, "gf") == 0) return (void *) gf;
   dim = 0;
   if (strcmp(str, "nbroken_local") == 0) return (void *) nbroken_local;

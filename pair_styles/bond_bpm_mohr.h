@@ -50,6 +50,7 @@ class BondBPMMohr : public BondBPM {
   double *E, *nu, *ft, *fc, *mu;                // macro inputs (MACRO only, for restart/data)
   double *betan, *betat;                        // damping ratios
   double *tau, *gmax;                           // rate: overstress time [s] (0: off), cap (0: none)
+  double *gmaxs;                                // shearcap: the cap of a shear overstress (0: gmax)
   double *gf;                                   // soften: fracture energy [J/m^2] (0: brittle)
   int rot_flag;                                 // particles carry omega/torque
 

@@ -5,7 +5,8 @@
      brittle   break at Xn > Xb (tension), else at |Fs| > Fs_max (shear),
                Fs_max = Fs0 - mu_p Fn                                    (5)
      rate      dD/dt = (g - 1) / tau, g = max(Xn/Xb, |Fs|/Fs_max),
-               break at D >= 1 or g > gmax                              (R1)
+               break at D >= 1 or g > gmax (a shear overstress: g > gs,
+               the shearcap, where given)                               (R1)
      soften    kappa = max over time of g, the forces scaled by
                1 - w = (gc - kappa) / ((gc - 1) kappa), break at kappa >= gc,
                gc = Gf d^2 / (2 Kn Xb^2)                           (S1)-(S3)
@@ -55,14 +56,16 @@ class FailureLaw {
  public:
   enum Kind { BRITTLE, RATE, SOFTEN };
 
-  // bond_coeff's keywords: rate tau gmax (tau > 0), soften Gf (Gf > 0), else brittle
-  static FailureLaw from_keywords(double tau, double gmax, double gf)
+  // bond_coeff's keywords: rate tau gmax [shearcap gs] (tau > 0), soften Gf
+  // (Gf > 0), else brittle
+  static FailureLaw from_keywords(double tau, double gmax, double gf, double gmax_shear = 0.0)
   {
     FailureLaw law;
     if (tau > 0.0) {
       law.kind_ = RATE;
       law.tau_ = tau;
       law.gmax_ = gmax;
+      law.gmax_shear_ = gmax_shear > 0.0 ? gmax_shear : gmax;
     } else if (gf > 0.0) {
       law.kind_ = SOFTEN;
       law.gf_ = gf;
@@ -101,7 +104,7 @@ class FailureLaw {
 
  private:
   Kind kind_ = BRITTLE;
-  double tau_ = 0.0, gmax_ = 0.0, gf_ = 0.0;
+  double tau_ = 0.0, gmax_ = 0.0, gmax_shear_ = 0.0, gf_ = 0.0;
 
   // tension first, then Mohr-Coulomb shear, Eq. (5)
   static Outcome brittle(const BondLoad &b)
@@ -125,7 +128,10 @@ class FailureLaw {
 
   // a bond beyond its static strength breaks only once the overstress has
   // lasted long enough (Eq. R1; for a constant stretch rate: strength factor
-  // 1 + sqrt(2 tau rate / eps_b))
+  // 1 + sqrt(2 tau rate / eps_b)), or at once past its cap: gmax for a
+  // tensile overstress, gs for a shear one (the shearcap: concrete's
+  // compressive dynamic increase is far below its tensile one, CEB-FIP
+  // Model Code 1990 against Malvar and Ross 1998)
   Outcome rate(const BondLoad &b, double &damage, bool update, double dt) const
   {
     Outcome o;
@@ -134,7 +140,8 @@ class FailureLaw {
     int mode;
     const double g = overstress(b, shear, mode);
     if (update && std::isfinite(g)) damage += (g - 1.0) * dt / tau_;
-    if (!std::isfinite(g) || damage >= 1.0 || (gmax_ > 0.0 && g > gmax_)) o.failure = mode;
+    const double cap = mode == SHEAR ? gmax_shear_ : gmax_;
+    if (!std::isfinite(g) || damage >= 1.0 || (cap > 0.0 && g > cap)) o.failure = mode;
     return o;
   }
 

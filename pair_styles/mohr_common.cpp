@@ -76,6 +76,12 @@ MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int 
       if (c.gmax != 0.0 && c.gmax <= 1.0)
         error->all(FLERR, "Illegal {}: rate gmax = {} must be > 1 (or 0: no cap)", cmd, c.gmax);
       iarg += 3;
+    } else if (allow_rate && strcmp(arg[iarg], "shearcap") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Illegal {}: shearcap needs one value (gs)", cmd);
+      c.gmax_shear = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(c.gmax_shear > 1.0) || !std::isfinite(c.gmax_shear))
+        error->all(FLERR, "Illegal {}: shearcap gs = {} must be > 1", cmd, c.gmax_shear);
+      iarg += 2;
     } else if (allow_rate && strcmp(arg[iarg], "soften") == 0) {
       if (iarg + 2 > narg) error->all(FLERR, "Illegal {}: soften needs one value (Gf)", cmd);
       c.gf = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -85,6 +91,9 @@ MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int 
     } else
       error->all(FLERR, "Illegal {}: unknown keyword '{}'", cmd, arg[iarg]);
   }
+  if (c.gmax_shear > 0.0 && !(c.tau > 0.0))
+    error->all(FLERR, "Illegal {}: shearcap {} needs rate tau gmax with tau > 0 (it caps the rate law's shear overstress)",
+               cmd, c.gmax_shear);
   if (c.harden > 0.0 && c.crush == 0.0)
     error->all(FLERR, "Illegal {}: harden {} needs crush sigma_c lock (it hardens the crushing)", cmd, c.harden);
   return c;

@@ -437,5 +437,8 @@ endforeach()
 add_subdirectory(force-styles)
 
 # the isotropic compaction deck on a tiny cube: the curve, its monotonic rise, the elastic bulk modulus, refusals
+# decks/calibration/dif.sh: the dynamic increase factors at 100 /s with and without the shear cap
+add_test(NAME deck_dif COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_dif.sh ${CMAKE_BINARY_DIR}/lmp ${CMAKE_SOURCE_DIR}/decks)
+set_tests_properties(deck_dif PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600 PASS_REGULAR_EXPRESSION "PASS")
 add_test(NAME deck_compaction COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_compaction.sh ${CMAKE_BINARY_DIR}/lmp ${CMAKE_SOURCE_DIR}/decks)
 set_tests_properties(deck_compaction PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)

@@ -111,3 +111,21 @@ TEST(BondFailure, SoftenLinearEnvelope)
   EXPECT_EQ(law.step(load(1.1e-5), 0.9, kb, true, 1e-6).failure, MohrBond::TENSION);
   EXPECT_DOUBLE_EQ(FailureLaw::from_keywords(0.0, 0.0, 0.0).ductility(0.02, 1e8, 1e-5), 0.0);
 }
+
+TEST(BondFailure, ShearCapBreaksShearSooner)
+{
+  // rate tau 1 s gmax 10 shearcap 1.3: a shear overstress of 1.5 breaks at
+  // once, a tensile one of 1.5 only accumulates damage (0.5 dt / tau)
+  const FailureLaw law = FailureLaw::from_keywords(1.0, 10.0, 0.0, 1.3);
+  double ds = 0.0, dt_ = 0.0;
+  EXPECT_EQ(law.step(load(0.0, 7.5e-6, 100.0), 0.0, ds, true, 1e-6).failure, MohrBond::SHEAR);    // 150 N / 100 N
+  EXPECT_EQ(law.step(load(1.5e-5), 0.0, dt_, true, 1e-6).failure, MohrBond::NONE);
+  EXPECT_DOUBLE_EQ(dt_, 0.5e-6);
+  double dh = 0.0;    // a shear overstress of 1.2 holds, below the cap
+  EXPECT_EQ(law.step(load(0.0, 6e-6, 100.0), 0.0, dh, true, 1e-6).failure, MohrBond::NONE);
+  EXPECT_NEAR(dh, 0.2e-6, 1e-18);
+  // without the shearcap, gmax caps both modes
+  const FailureLaw both = FailureLaw::from_keywords(1.0, 10.0, 0.0);
+  double d2 = 0.0;
+  EXPECT_EQ(both.step(load(0.0, 7.5e-6, 100.0), 0.0, d2, true, 1e-6).failure, MohrBond::NONE);
+}

@@ -185,6 +185,35 @@ TEST_F(BondMohrTest, RateCapBreaksAtGmax)
   EXPECT_EQ(gmax[1], 1.3);
 }
 
+TEST_F(BondMohrTest, ShearCapBreaksShearOverstressAtGs)
+{
+  // rate 1.0 10 shearcap 1.3, sheared at 1e-7 m a step: |Fs| = Ks s passes
+  // 1.3 Fs_max (Fs_max = Fs0 - mu_p Kn Xn, Xn = s^2 / 2D: 1.6e-4 of Fs0 at
+  // the break) between steps 44 and 45; without the shearcap the cap is
+  // gmax = 10 and the bond holds
+  const std::string micro = "bond_coeff 1 micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(XB) +
+      " " + fmtd(FS0) + " " + fmtd(MUP);
+  for (const bool capped : {true, false}) {
+    two_particles(micro + " rate 1.0 10" + (capped ? " shearcap 1.3" : ""), 1e-6);
+    commands({"group one id 1", "group two id 2", "fix hold one move linear 0 0 0",
+              "fix shear two move linear 0 0.1 0"});
+    command("run 44");
+    EXPECT_EQ(broken(0), 0.0) << (capped ? "capped" : "uncapped") << ": broke below 1.3 Fs_max";
+    command("run 1");
+    EXPECT_EQ(broken(0), capped ? 1.0 : 0.0) << (capped ? "capped" : "uncapped") << " at step 45";
+    if (capped) EXPECT_EQ(broken(2), 1.0);    // shear
+    command("clear");
+  }
+  // the shearcap survives a restart file
+  two_particles(micro + " rate 1.0 10 shearcap 1.3", 1e-6);
+  const std::string rfile = "shearcap_" + std::to_string(::getpid()) + ".restart";
+  commands({"write_restart " + rfile, "clear", "read_restart " + rfile});
+  std::remove(rfile.c_str());
+  auto *gs = static_cast<double *>(lmp->force->bond->extract("gmaxs", dim));
+  ASSERT_NE(gs, nullptr);
+  EXPECT_EQ(gs[1], 1.3);
+}
+
 TEST_F(BondMohrTest, SoftenFollowsLinearEnvelopeAndBreaksAtGc)
 {
   // soften Gf, Eqs. (S1)-(S3): gc = Gf d^2 / (2 Kn Xb^2) = 3 for d = D; pulled at
@@ -791,6 +820,10 @@ TEST_F(BondMohrTest, BadInput)
   TEST_FAILURE("rate tau = -1 s must be >= 0", command("bond_coeff 1 micro 1 1 1 1 0.1 rate -1 0"));
   TEST_FAILURE("rate gmax = 0.5 must be > 1 \\(or 0: no cap\\)", command("bond_coeff 1 micro 1 1 1 1 0.1 rate 1e-6 0.5"));
   TEST_FAILURE("rate needs two values \\(tau gmax\\)", command("bond_coeff 1 micro 1 1 1 1 0.1 rate 1e-6"));
+  TEST_FAILURE("shearcap gs = 1 must be > 1", command("bond_coeff 1 micro 1 1 1 1 0.1 rate 1e-6 10 shearcap 1"));
+  TEST_FAILURE("shearcap needs one value \\(gs\\)", command("bond_coeff 1 micro 1 1 1 1 0.1 rate 1e-6 10 shearcap"));
+  TEST_FAILURE("shearcap 1.5 needs rate tau gmax with tau > 0", command("bond_coeff 1 micro 1 1 1 1 0.1 shearcap 1.5"));
+  TEST_FAILURE("unknown keyword 'shearcap'", command("pair_coeff * * micro 1 1 0.1 shearcap 1.5"));
   TEST_FAILURE("unknown keyword 'rate'", command("pair_coeff * * micro 1 1 0.1 rate 1e-6 0"));
   TEST_FAILURE("soften Gf = -1 J/m\\^2 must be > 0", command("bond_coeff 1 micro 1 1 1 1 0.1 soften -1"));
   TEST_FAILURE("soften needs one value \\(Gf\\)", command("bond_coeff 1 micro 1 1 1 1 0.1 soften"));
