@@ -49,7 +49,9 @@ class FixProjectile : public Fix {
   int ilevel_respa = 0;    // r-RESPA: the body moves and its contact forces act at the outermost level
   double fcontact_restart[3] = {0.0, 0.0, 0.0};    // contact force and torque read from a restart file
   double tcontact_restart[3] = {0.0, 0.0, 0.0};
-  enum RefPoint { TIP = 0, COM = 1, TAIL = 2 };
+  // the body's reference points: the spec's (plane ... tip|com|tail), one enumeration for both
+  static constexpr int TIP = runwaydem::ProjectileSpec::TIP, COM = runwaydem::ProjectileSpec::COM,
+                       TAIL = runwaydem::ProjectileSpec::TAIL;
 
   runwaydem::ProjectileShape shape;
   runwaydem::MassProperties mprops;

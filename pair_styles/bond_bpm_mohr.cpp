@@ -20,7 +20,6 @@
 #include "bond_bpm_mohr.h"
 
 #include "material.h"
-#include "mohr_bond_failure.h"
 #include "mohr_common.h"
 
 #include "atom.h"
