@@ -68,6 +68,12 @@ MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int 
       if (!(c.harden >= 0.0) || !std::isfinite(c.harden))
         error->all(FLERR, "Illegal {}: crush hardening h = {} must be >= 0", cmd, c.harden);
       iarg += 2;
+    } else if (allow_friction && strcmp(arg[iarg], "confine") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Illegal {}: confine needs one value (k)", cmd);
+      c.confine = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(c.confine >= 0.0) || !std::isfinite(c.confine))
+        error->all(FLERR, "Illegal {}: crush confinement k = {} must be >= 0", cmd, c.confine);
+      iarg += 2;
     } else if (allow_rate && strcmp(arg[iarg], "rate") == 0) {
       if (iarg + 3 > narg) error->all(FLERR, "Illegal {}: rate needs two values (tau gmax)", cmd);
       c.tau = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -96,5 +102,8 @@ MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int 
                cmd, c.gmax_shear);
   if (c.harden > 0.0 && c.crush == 0.0)
     error->all(FLERR, "Illegal {}: harden {} needs crush sigma_c lock (it hardens the crushing)", cmd, c.harden);
+  if (c.confine > 0.0 && c.crush == 0.0)
+    error->all(FLERR, "Illegal {}: confine {} needs crush sigma_c lock (it raises the crushing strength)", cmd,
+               c.confine);
   return c;
 }

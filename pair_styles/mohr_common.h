@@ -25,6 +25,7 @@ struct CoeffArgs {
   double crush = 0.0;        // `crush sigma_c lock` (pair only): crushing strength; 0: elastic contact
   double lock = 0.0;         // largest plastic overlap, a fraction of the smaller radius
   double harden = 0.0;       // `harden h` (pair only, with crush): the yield force rises to (1 + h) F_c at the lock
+  double confine = 0.0;      // `confine k` (pair only, with crush): the yield stress rises by k times the spheres' mean stress
   double tau = 0.0;          // `rate tau gmax` (bond only): overstress time [s]; 0: off
   double gmax = 0.0;         // largest overstress ratio; 0: no cap
   double gmax_shear = 0.0;   // `shearcap gs` (bond only, with rate): the cap of a shear overstress; 0: gmax
@@ -32,7 +33,7 @@ struct CoeffArgs {
 };
 
 // Parse arg[0] = micro|macro, arg[1..nvalues], then optional `damp bn bt`,
-// where allow_friction is true `friction mu_c`, `rolling mu_r`, `crush sigma_c lock` and `harden h`, where allow_rate is true
+// where allow_friction is true `friction mu_c`, `rolling mu_r`, `crush sigma_c lock`, `harden h` and `confine k`, where allow_rate is true
 // `rate tau gmax`, `shearcap gs` and `soften Gf` (the bond-only failure keywords).
 // `cmd` names the command in error messages (e.g. "bond_coeff bpm/mohr").
 CoeffArgs parse_coeff(LAMMPS *lmp, const char *cmd, int nvalues, int narg, char **arg,

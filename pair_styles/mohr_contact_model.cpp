@@ -26,7 +26,7 @@ using MohrCommon::MICRO;
 MohrContactModel::MohrContactModel(LAMMPS *lmp) :
     Pointers(lmp), pmode(nullptr), pkn(nullptr), pks(nullptr), pmup(nullptr), pE(nullptr),
     pnu(nullptr), pmu(nullptr), pbn(nullptr), pbt(nullptr), pmur(nullptr), pcrush(nullptr),
-    plock(nullptr), pharden(nullptr)
+    plock(nullptr), pharden(nullptr), pconfine(nullptr), any_confine(false)
 {
 }
 
@@ -42,19 +42,20 @@ void MohrContactModel::allocate()
   destroy();
   const int np1 = atom->ntypes + 1;
   memory->create(pmode, np1, np1, "pair:pmode");
-  for (double ***a : {&pkn, &pks, &pmup, &pE, &pnu, &pmu, &pbn, &pbt, &pmur, &pcrush, &plock, &pharden})
+  for (double ***a : {&pkn, &pks, &pmup, &pE, &pnu, &pmu, &pbn, &pbt, &pmur, &pcrush, &plock, &pharden, &pconfine})
     memory->create(*a, np1, np1, "pair:mohr_contact_coeff");
   for (int i = 0; i < np1; i++)
     for (int j = 0; j < np1; j++) {
       pmode[i][j] = MICRO;
-      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur, pcrush, plock, pharden}) a[i][j] = 0.0;
+      for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur, pcrush, plock, pharden, pconfine}) a[i][j] = 0.0;
     }
+  any_confine = false;
 }
 
 void MohrContactModel::destroy()
 {
   memory->destroy(pmode);
-  for (double ***a : {&pkn, &pks, &pmup, &pE, &pnu, &pmu, &pbn, &pbt, &pmur, &pcrush, &plock, &pharden})
+  for (double ***a : {&pkn, &pks, &pmup, &pE, &pnu, &pmu, &pbn, &pbt, &pmur, &pcrush, &plock, &pharden, &pconfine})
     memory->destroy(*a);
 }
 
@@ -98,6 +99,7 @@ MohrContactCoeffs MohrContactModel::convert(const MohrCommon::CoeffArgs &c) cons
   k.crush = c.crush;
   k.lock = c.lock;
   k.harden = c.harden;
+  k.confine = c.confine;
   return k;
 }
 
@@ -118,32 +120,44 @@ void MohrContactModel::set_coeff(int i, int j, const MohrContactCoeffs &k)
     pcrush[a][b] = k.crush;
     plock[a][b] = k.lock;
     pharden[a][b] = k.harden;
+    pconfine[a][b] = k.confine;
   }
+  any_confine = false;
+  for (int a = 1; a <= atom->ntypes; a++)
+    for (int b = 1; b <= atom->ntypes; b++)
+      if (pconfine[a][b] > 0.0) any_confine = true;
 }
 
 /* ----------------------------------------------------------------------
    restart record of type pair i-j (after the pair's setflag): the mode,
-   then Kn, Ks, mu_p, E, nu, mu, beta_n, beta_t, mu_r, crush, lock, harden
+   then Kn, Ks, mu_p, E, nu, mu, beta_n, beta_t, mu_r, crush, lock, harden,
+   confine; a file of the layout before confine (the pair's restart marker
+   tells) has no confine, read as 0
 ------------------------------------------------------------------------- */
 
 void MohrContactModel::write_restart(FILE *fp, int i, int j) const
 {
   fwrite(&pmode[i][j], sizeof(int), 1, fp);
-  for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur, pcrush, plock, pharden})
+  for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur, pcrush, plock, pharden, pconfine})
     fwrite(&a[i][j], sizeof(double), 1, fp);
 }
 
-void MohrContactModel::read_restart(FILE *fp, int i, int j)
+void MohrContactModel::read_restart(FILE *fp, int i, int j, bool with_confine)
 {
   const int me = comm->me;
   if (me == 0) utils::sfread(FLERR, &pmode[i][j], sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(&pmode[i][j], 1, MPI_INT, 0, world);
   pmode[j][i] = pmode[i][j];
-  for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur, pcrush, plock, pharden}) {
+  for (double **a : {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur, pcrush, plock, pharden, pconfine}) {
+    if (a == pconfine && !with_confine) {
+      a[i][j] = a[j][i] = 0.0;
+      continue;
+    }
     if (me == 0) utils::sfread(FLERR, &a[i][j], sizeof(double), 1, fp, nullptr, error);
     MPI_Bcast(&a[i][j], 1, MPI_DOUBLE, 0, world);
     a[j][i] = a[i][j];
   }
+  if (pconfine[i][j] > 0.0) any_confine = true;
 }
 
 /* ----------------------------------------------------------------------
@@ -161,6 +175,7 @@ void *MohrContactModel::extract(const char *name, int &dim) const
   if (strcmp(name, "crush") == 0) return (void *) pcrush;
   if (strcmp(name, "lock") == 0) return (void *) plock;
   if (strcmp(name, "harden") == 0) return (void *) pharden;
+  if (strcmp(name, "confine") == 0) return (void *) pconfine;
   if (strcmp(name, "mode") == 0) return (void *) pmode;    // MohrCommon::MICRO or MACRO
   dim = 0;
   return nullptr;

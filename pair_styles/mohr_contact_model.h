@@ -3,8 +3,11 @@
    and broken) of the bonded model, doc/pair_mohr_contact.md:
 
      normal     Fn = Kn (delta - delta_p), compression only, delta = R_i + R_j - r
-     crushing   delta_p grows so that Fn <= F_y = F_c (1 + h delta_p / delta_L),
-                up to the lock delta_L = lock min(R_i, R_j)   (crush, harden)
+     crushing   delta_p grows so that Fn <= F_y = F_c (1 + h delta_p / delta_L) + k p d^2,
+                up to the lock delta_L = lock min(R_i, R_j)   (crush, harden, confine)
+     confinement p = (p_i + p_j) / 2, p_i = sum_c a_c Fn_c / (4 pi R_i^3): the mean
+                stress in sphere i from its contacts (Love-Weber particle stress,
+                Christoffersen et al. 1981, J. Appl. Mech. 48, 339) at the last step
      shear      Fs = -Ks Xs, Xs accumulated in the contact plane
      Coulomb    |Fs| <= mu_p Fn                                         (6)
      damping    -2 beta sqrt(K m_eff) v, normal and tangential
@@ -42,6 +45,7 @@ struct MohrContact {
   const double *wi = nullptr, *wj = nullptr;    // angular velocities
   double mi = 0.0, mj = 0.0;                    // masses
   bool frozen_i = false, frozen_j = false;      // held by fix freeze: infinitely heavy for the damping
+  double pconf = 0.0;        // the pair's confinement p [Pa]: the mean of the spheres' particle stresses
   double *hist = nullptr;    // MohrContactModel::NHISTORY values: shear spring Xs (3), delta_p
   bool update = true;        // advance the history (not in the setup step, not in single())
   double dt = 0.0;           // time step: the shear increment, the rolling cap
@@ -72,6 +76,7 @@ struct MohrContactCoeffs {
   double mu_r = 0.0;                       // rolling friction (0: none)
   double crush = 0.0, lock = 0.0;          // crushing force [N] / strength [Pa] (0: elastic), lock
   double harden = 0.0;                     // crush hardening h
+  double confine = 0.0;                    // crush confinement k: + k p d^2 on the yield force
 };
 
 class MohrContactModel : protected Pointers {
@@ -89,7 +94,7 @@ class MohrContactModel : protected Pointers {
   MohrContactCoeffs convert(const MohrCommon::CoeffArgs &c) const;    // checked; Eqs. 7, 8, 11
   void set_coeff(int i, int j, const MohrContactCoeffs &k);           // both orders
   void write_restart(FILE *fp, int i, int j) const;
-  void read_restart(FILE *fp, int i, int j);                // rank 0 reads, all get it, both orders
+  void read_restart(FILE *fp, int i, int j, bool with_confine);    // rank 0 reads, all get it, both orders
   void *extract(const char *name, int &dim) const;          // "kn", ..., "mode": dim 2
 
   // the per-type-pair size scaling, the one place it is written
@@ -108,6 +113,7 @@ class MohrContactModel : protected Pointers {
   void damp(const MohrContact &c, const MohrStiffness &k, double vn, const double vt[3], double &fn,
             double ft[3]) const;
   bool rolling_torque(const MohrContact &c, double fn, double roll[3]) const;
+  bool confined() const { return any_confine; }    // a type pair's crushing rises with p (confine k > 0)
   bool damped(int itype, int jtype) const { return pbn[itype][jtype] > 0.0 || pbt[itype][jtype] > 0.0; }
   static double effective_mass(const MohrContact &c);
   static void transfer_history(const double *source, double *target);
@@ -121,6 +127,8 @@ class MohrContactModel : protected Pointers {
   double **pcrush;                // crushing force [N] (MICRO) or strength [Pa] (MACRO); 0: elastic
   double **plock;                 // largest plastic overlap / smaller radius
   double **pharden;               // crush hardening h: the yield force is (1 + h) F_c at the lock
+  double **pconfine;              // crush confinement k: the yield force rises by k p d^2
+  bool any_confine;               // some type pair has k > 0: the pair keeps the spheres' p
 
   void destroy();
 };
@@ -159,9 +167,10 @@ inline double MohrContactModel::sphere_stiffness(int type, double radius) const
 /* ----------------------------------------------------------------------
    |Fn| = Kn (overlap - delta_p), delta_p = 0 without crushing. With it the
    contact is elastic-plastic up to the lock delta_L = lock min(R_i, R_j):
-   when Kn (delta - delta_p) would exceed F_y(delta_p) = F_c + slope delta_p,
+   when Kn (delta - delta_p) would exceed F_y(delta_p) = F_0 + slope delta_p,
+   F_0 = F_c + k p d^2 (confinement p of the pair, d = R_i + R_j),
    slope = h F_c / delta_L, delta_p grows to where they are equal,
-     delta_p = min((Kn delta - F_c) / (Kn + slope), delta_L),
+     delta_p = min((Kn delta - F_0) / (Kn + slope), delta_L),
    kept in hist[3] when the history advances. delastic: the spring's part
    of the overlap.
 ------------------------------------------------------------------------- */
@@ -172,13 +181,15 @@ inline double MohrContactModel::normal_force(const MohrContact &c, double kn, do
   const int it = c.itype, jt = c.jtype;
   delastic = overlap;
   if (pcrush[it][jt] > 0.0) {
-    const double fcrush = crush_force(it, jt, c.radi + c.radj);
+    const double d = c.radi + c.radj;
+    const double fc = crush_force(it, jt, d);
+    const double fcrush = fc + pconfine[it][jt] * c.pconf * d * d;
     double dplastic = c.hist[3];
     // F_y >= F_c: below F_c (most contacts, most steps) nothing else to do
     if (kn * (overlap - dplastic) > fcrush) {
       const double dlock = plock[it][jt] * MIN(c.radi, c.radj);
       const double h = pharden[it][jt];
-      const double slope = (h > 0.0) ? h * fcrush / dlock : 0.0;    // dF_y / d delta_p
+      const double slope = (h > 0.0) ? h * fc / dlock : 0.0;    // dF_y / d delta_p
       if (dplastic < dlock && kn * (overlap - dplastic) > fcrush + slope * dplastic) {
         // h = 0: delta - F_c / Kn, written so that the perfectly plastic law keeps its digits
         const double dyield = (h > 0.0) ? (kn * overlap - fcrush) / (kn + slope) : overlap - fcrush / kn;

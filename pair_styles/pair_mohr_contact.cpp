@@ -36,7 +36,8 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 PairMohrContact::PairMohrContact(LAMMPS *lmp) :
-    PairGranHookeHistory(lmp), model(new MohrContactModel(lmp))
+    PairGranHookeHistory(lmp), model(new MohrContactModel(lmp)), pacc(nullptr),
+    pnext(nullptr), pused_vec(nullptr), nmax_acc(0)
 {
   // contact history: the shear spring (3) and the plastic overlap delta_p (1);
   // on a transfer to the partner the shear changes sign, delta_p does not
@@ -84,6 +85,7 @@ PairMohrContact::PairMohrContact(LAMMPS *lmp) :
 PairMohrContact::~PairMohrContact()
 {
   delete model;
+  memory->destroy(pacc);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -111,6 +113,12 @@ void PairMohrContact::compute(int eflag, int vflag)
   c.update = update->setupflag ? false : true;
   c.dt = update->dt;
   MohrContactForce out;
+
+  // confinement (pair_coeff ... confine k): the spheres' particle stress of
+  // the last step in use, this step's summed into pacc
+  const bool confined = model->confined();
+  double *pused = nullptr;
+  if (confined) pused = confinement_begin();
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -148,11 +156,18 @@ void PairMohrContact::compute(int eflag, int vflag)
       c.n[1] = dely * rinv;
       c.n[2] = delz * rinv;
       c.hist = shear;
+      if (confined) c.pconf = 0.5 * (pused[i] + pused[j]);
       touch[jj] = 1;
       model->contact_force(c, out);
 
       // j gets the opposite force and rolling torque, and its own sliding torque
       const bool jtoo = newton_pair || j < nlocal;
+      if (confined) {
+        // lever arms a = R - delta / 2 of the normal force about each centre
+        const double overlap = radsum - c.r;
+        pacc[i] += (radi - 0.5 * overlap) * out.fn;
+        if (jtoo) pacc[j] += (radius[j] - 0.5 * overlap) * out.fn;
+      }
       for (int k = 0; k < 3; k++) {
         f[i][k] += out.f[k];
         torque[i][k] += out.tq_i[k];
@@ -172,7 +187,116 @@ void PairMohrContact::compute(int eflag, int vflag)
     }
   }
 
+  if (confined) confinement_end();
   if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   the spheres' confinement for pair_coeff ... confine k, lagged one step:
+   p_next[i] = sum_c a_c Fn_c / (4 pi R_i^3), the mean stress in sphere i
+   from its contacts' normal forces (the particle stress (1/V) sum_c
+   x_c (x) f_c, Christoffersen et al. 1981; tangential forces add nothing
+   to its trace on a sphere), and p_used[i] the value this step's contacts
+   see. Both are per-atom vectors of a fix property/atom (they migrate with
+   the atoms and are kept in restart files). A step copies p_next into
+   p_used first; the setup of a run does not, so that it recomputes the
+   forces of the step it starts from with the confinement they had.
+------------------------------------------------------------------------- */
+
+void PairMohrContact::confinement_fix()
+{
+  const std::string id = confine_fix_id();
+  if (!modify->get_fix_by_id(id))
+    modify->add_fix(fmt::format("{} all property/atom d_{} d_{}_used", id, confine_name(),
+                                              confine_name()));
+}
+
+std::string PairMohrContact::confine_fix_id() const
+{
+  return "MOHR_CONFINE" + confine_suffix();
+}
+
+std::string PairMohrContact::confine_name() const
+{
+  return "mohr_confine" + confine_suffix();
+}
+
+// the first instance of this style has no suffix (its per-atom names are
+// what a user dumps: d_mohr_confine); more instances (hybrid) are numbered
+std::string PairMohrContact::confine_suffix() const
+{
+  const int n = instance_me - 9000000;
+  return (n > 0) ? std::to_string(n) : std::string();
+}
+
+double *PairMohrContact::confinement_begin()
+{
+  int flag, cols;
+  const int inext = atom->find_custom(confine_name().c_str(), flag, cols);
+  const int iused = atom->find_custom((confine_name() + "_used").c_str(), flag, cols);
+  if (inext < 0 || iused < 0)
+    error->all(FLERR, "Pair mohr/contact: the confinement's per-atom vectors d_{} are missing (fix {} deleted?)",
+               confine_name(), confine_fix_id());
+  pnext = atom->dvector[inext];
+  pused_vec = atom->dvector[iused];
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  if (!update->setupflag)
+    for (int i = 0; i < nlocal; i++) pused_vec[i] = pnext[i];
+  comm->forward_comm(this);
+  if (atom->nmax > nmax_acc) {
+    memory->destroy(pacc);
+    nmax_acc = atom->nmax;
+    memory->create(pacc, nmax_acc, "pair:mohr_confine_acc");
+  }
+  for (int i = 0; i < nall; i++) pacc[i] = 0.0;
+  return pused_vec;
+}
+
+void PairMohrContact::confinement_end()
+{
+  if (force->newton_pair) comm->reverse_comm(this);
+  const double *radius = atom->radius;
+  constexpr double FOUR_PI = 4.0 * 3.14159265358979323846;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double r = radius[i];
+    pnext[i] = (r > 0.0) ? pacc[i] / (FOUR_PI * r * r * r) : 0.0;
+  }
+}
+
+// single()'s pair confinement: the mean of p_used of i and j (0 without confine)
+double PairMohrContact::confinement_used(int i, int j) const
+{
+  if (!model->confined()) return 0.0;
+  int flag, cols;
+  const int iused = atom->find_custom((confine_name() + "_used").c_str(), flag, cols);
+  if (iused < 0) return 0.0;
+  const double *p = atom->dvector[iused];
+  return 0.5 * (p[i] + p[j]);
+}
+
+// forward: p_used to the ghosts (and gran/hooke/history's pack of the rigid
+// bodies' masses is not used: this style's compute ignores fix rigid)
+int PairMohrContact::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  for (int k = 0; k < n; k++) buf[k] = pused_vec[list[k]];
+  return n;
+}
+
+void PairMohrContact::unpack_forward_comm(int n, int first, double *buf)
+{
+  for (int k = 0; k < n; k++) pused_vec[first + k] = buf[k];
+}
+
+// reverse: the ghosts' sums of a Fn back to their owners (newton pair on)
+int PairMohrContact::pack_reverse_comm(int n, int first, double *buf)
+{
+  for (int k = 0; k < n; k++) buf[k] = pacc[first + k];
+  return n;
+}
+
+void PairMohrContact::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  for (int k = 0; k < n; k++) pacc[list[k]] += buf[k];
 }
 
 /* ----------------------------------------------------------------------
@@ -249,6 +373,10 @@ void PairMohrContact::init_style()
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair mohr/contact requires ghost atoms store velocity: use comm_modify vel yes");
   PairGranHookeHistory::init_style();
+  // one value each way per step: p_used forward, the sums of a Fn reverse
+  comm_forward = 1;
+  comm_reverse = 1;
+  if (model->confined()) confinement_fix();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -266,8 +394,14 @@ void PairMohrContact::write_restart_settings(FILE *) {}
 
 void PairMohrContact::read_restart_settings(FILE *) {}
 
+// the restart record starts with a layout marker (negative: a setflag is
+// 0 or 1), then per type pair its setflag and the model's record; a file
+// without the marker holds records without confine (read as 0)
+static constexpr int RESTART_LAYOUT = -2;
+
 void PairMohrContact::write_restart(FILE *fp)
 {
+  fwrite(&RESTART_LAYOUT, sizeof(int), 1, fp);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
@@ -279,11 +413,22 @@ void PairMohrContact::read_restart(FILE *fp)
 {
   allocate();
   model->allocate();
+  int first = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &first, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&first, 1, MPI_INT, 0, world);
+  if (first < 0 && first != RESTART_LAYOUT)
+    error->all(FLERR, "Pair mohr/contact: restart file of an unknown layout {} (this build writes {})", first,
+               RESTART_LAYOUT);
+  const bool with_confine = (first == RESTART_LAYOUT);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
-      if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      if (setflag[i][j]) model->read_restart(fp, i, j);
+      if (i == 1 && j == 1 && !with_confine)
+        setflag[i][j] = first;
+      else {
+        if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+        MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      }
+      if (setflag[i][j]) model->read_restart(fp, i, j, with_confine);
     }
 }
 
@@ -360,6 +505,7 @@ double PairMohrContact::single(int i, int j, int itype, int jtype, double rsq, d
   c.n[1] = dely / c.r;
   c.n[2] = delz / c.r;
   c.hist = hist;
+  c.pconf = confinement_used(i, j);
   MohrContactForce out;
   model->stored_force(c, out);
 

@@ -15,6 +15,8 @@ PairStyle(mohr/contact,PairMohrContact);
 
 #include "pair_gran_hooke_history.h"
 
+#include <string>
+
 namespace LAMMPS_NS {
 
 class MohrContactModel;
@@ -41,11 +43,28 @@ class PairMohrContact : public PairGranHookeHistory {
   double single(int, int, int, int, double, double, double, double &) override;
   void transfer_history(double *, double *, int, int) override;
   void *extract(const char *, int &) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
 
  protected:
   MohrContactModel *model;    // the contact law and its coefficients (mohr_contact_model.h)
 
   static constexpr int NSINGLE = 5;    // single(): Fs (3), |Fs|, delta_p
+
+  // the spheres' confinement (pair_coeff ... confine k), lagged one step
+  // (fix property/atom MOHR_CONFINE holds d_mohr_confine, p_next, and d_mohr_confine_used)
+  double *pacc;              // this step's sum of a Fn per sphere, owned and ghost
+  double *pnext, *pused_vec;    // the fix's vectors during compute()
+  int nmax_acc;
+  void confinement_fix();
+  std::string confine_fix_id() const;
+  std::string confine_name() const;
+  std::string confine_suffix() const;
+  double *confinement_begin();
+  void confinement_end();
+  double confinement_used(int, int) const;
 
   // atoms i and j as the contact law sees them (not r, n, the history)
   void fill_contact(int, int, MohrContact &) const;

@@ -151,6 +151,12 @@ add_test(NAME restart_after_other_pair
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.sh 1 ${CMAKE_BINARY_DIR}/lmp ${CMAKE_CURRENT_SOURCE_DIR}/decks
           -var prepair zero)
 set_tests_properties(restart_after_other_pair PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
+# the same with crushing that rises with the confinement: the per-atom
+# stresses (fix property/atom) travel in the restart file
+add_test(NAME restart_confined_crush
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_restart.sh 2 ${CMAKE_BINARY_DIR}/lmp ${CMAKE_CURRENT_SOURCE_DIR}/decks
+          -var contact "crush 1e5 0.2 confine 0.5")
+set_tests_properties(restart_confined_crush PROPERTIES ENVIRONMENT "${_deck_env};RESTART_ENERGY_TOL=1e-12" TIMEOUT 600)
 
 # energy conservation of the elastic bonded model (Ks = 0) and drift with shear springs
 add_test(NAME energy_conservation

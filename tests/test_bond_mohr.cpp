@@ -565,6 +565,76 @@ TEST_F(BondMohrTest, CrushHardensLinearlyToTheLock)
   EXPECT_NEAR(fx(1), -KN * (c5 - dlock), 1e-6 * KN * (c5 - dlock));
 }
 
+// pair_coeff ... crush F_c lock confine k: the yield force rises with the
+// pair's confinement, F_0 = F_c + k p d^2, p the mean of the two spheres'
+// particle stresses p_i = a Fn / (4 pi R^3) (lever arm a = R - c / 2) of the
+// step before (mohr_contact_model.h). Two unbonded spheres, atom 2 displaced
+// by hand between one-step runs: each `run 1` is a setup (forces with the
+// confinement in use, no history change) and one step (the confinement of
+// the setup's forces, then delta_p grows), so with g(c) = k D^2 a(c) / (4 pi R^3)
+//   elastic at c1:  F1 = Kn c1 < F_c,     p = a(c1) F1 / (4 pi R^3)
+//   crushing at c2: setup F_s = F_c + g(c1) F1, step F_2 = F_c + g(c2) F_s
+TEST_F(BondMohrTest, ConfinementRaisesCrushingStrength)
+{
+  const double fc = 50.0, lock = 0.5, k = 2.0, R = 0.5 * D;
+  const double FOUR_PI_R3 = 4.0 * M_PI * R * R * R;
+  auto g = [&](double c) { return k * D * D * (R - 0.5 * c) / FOUR_PI_R3; };
+  commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off",
+            "comm_modify vel yes", "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1", "create_box 1 box",
+            "create_atoms 1 single 0 0 0", "create_atoms 1 single " + fmtd(D) + " 0 0",
+            "set type 1 diameter " + fmtd(D), "set type 1 density 2380", "pair_style mohr/contact",
+            "pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP) + " crush " + fmtd(fc) +
+                " " + fmtd(lock) + " confine " + fmtd(k),
+            "group two id 2", "timestep 1e-7"});
+  auto *pk = static_cast<double **>(lmp->force->pair->extract("confine", dim));
+  ASSERT_NE(pk, nullptr);
+  EXPECT_DOUBLE_EQ(pk[1][1], k);
+  double at = 0.0;
+  auto overlap_to = [&](double c) {
+    command("displace_atoms two move " + fmtd(at - c) + " 0 0 units box");
+    at = c;
+    command("run 1 post no");
+  };
+  auto confinement = [&](const char *name, int tag) {
+    int flag = 0, cols = 0;
+    const int index = lmp->atom->find_custom(name, flag, cols);
+    EXPECT_GE(index, 0) << name;
+    return (index < 0) ? -1.0 : lmp->atom->dvector[index][local(tag)];
+  };
+  const double c1 = 2e-7, f1 = KN * c1;
+  ASSERT_LT(f1, fc);
+  overlap_to(c1);
+  EXPECT_NEAR(fx(1), -f1, 1e-9 * f1);
+  const double p1 = (R - 0.5 * c1) * f1 / FOUR_PI_R3;
+  EXPECT_NEAR(confinement("mohr_confine", 1), p1, 1e-9 * p1);
+  EXPECT_NEAR(confinement("mohr_confine", 2), p1, 1e-9 * p1);
+  // crushing: the yield force of the confined pair, above the bare F_c
+  const double c2 = 2e-5;
+  const double fs = fc + g(c1) * f1, f2 = fc + g(c2) * fs;
+  ASSERT_LT(f2, KN * c2);
+  overlap_to(c2);
+  EXPECT_NEAR(fx(1), -f2, 1e-9 * f2);
+  EXPECT_GT(std::fabs(fx(1)), 1.1 * fc) << "confinement raises the crushing force";
+  const double pused = (R - 0.5 * c2) * fs / FOUR_PI_R3, pnext = (R - 0.5 * c2) * f2 / FOUR_PI_R3;
+  EXPECT_NEAR(confinement("mohr_confine_used", 2), pused, 1e-9 * pused);
+  EXPECT_NEAR(confinement("mohr_confine", 2), pnext, 1e-9 * pnext);
+  // a restart file keeps both: the setup after read_restart recomputes the
+  // step's force with the confinement it had (without it, p = 0 would crush to F_c)
+  const std::string rfile = "confine_" + std::to_string(::getpid()) + ".restart";
+  commands({"write_restart " + rfile, "clear", "read_restart " + rfile, "group two id 2", "run 0 post no"});
+  std::remove(rfile.c_str());
+  EXPECT_NEAR(confinement("mohr_confine_used", 2), pused, 1e-9 * pused) << "after read_restart";
+  EXPECT_NEAR(fx(1), -f2, 1e-9 * f2) << "after read_restart";
+  pk = static_cast<double **>(lmp->force->pair->extract("confine", dim));
+  ASSERT_NE(pk, nullptr);
+  EXPECT_DOUBLE_EQ(pk[1][1], k);
+  // macro form: F_0 = (sigma_c + k p) d^2 at d = D; k 0 is the bare crushing
+  const double sigma = 4e5;
+  command("pair_coeff * * macro 30e9 0.15 0.5 crush " + fmtd(sigma) + " 0.5 confine 0");
+  overlap_to(c2 + 1e-5);
+  EXPECT_NEAR(fx(1), -sigma * D * D, 1e-9 * sigma * D * D);
+}
+
 // single() (compute pair/local) reads the contact history as compute()
 // does: after crushing to c2 and unloading to c3, then sliding one step in
 // y, it gives the force compute() put on atom 1 (normal fforce * del plus
@@ -816,6 +886,10 @@ TEST_F(BondMohrTest, BadInput)
   TEST_FAILURE("harden needs one value \\(h\\)", command("pair_coeff * * micro 1 1 0.1 crush 1e6 0.2 harden"));
   TEST_FAILURE("harden 2 needs crush sigma_c lock", command("pair_coeff * * micro 1 1 0.1 harden 2"));
   TEST_FAILURE("unknown keyword 'harden'", command("bond_coeff 1 micro 1 1 1 1 0.1 harden 2"));
+  TEST_FAILURE("crush confinement k = -1 must be >= 0", command("pair_coeff * * micro 1 1 0.1 crush 1e6 0.2 confine -1"));
+  TEST_FAILURE("confine needs one value \\(k\\)", command("pair_coeff * * micro 1 1 0.1 crush 1e6 0.2 confine"));
+  TEST_FAILURE("confine 2 needs crush sigma_c lock", command("pair_coeff * * micro 1 1 0.1 confine 2"));
+  TEST_FAILURE("unknown keyword 'confine'", command("bond_coeff 1 micro 1 1 1 1 0.1 confine 2"));
   TEST_FAILURE("unknown keyword 'friction'", command("bond_coeff 1 micro 1 1 1 1 0.1 friction 0.5"));
   TEST_FAILURE("rate tau = -1 s must be >= 0", command("bond_coeff 1 micro 1 1 1 1 0.1 rate -1 0"));
   TEST_FAILURE("rate gmax = 0.5 must be > 1 \\(or 0: no cap\\)", command("bond_coeff 1 micro 1 1 1 1 0.1 rate 1e-6 0.5"));

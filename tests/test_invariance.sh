@@ -31,6 +31,13 @@ run 2 off roll2off -var spin 2000 -var rolling 0.3
 run 1 on crush -var crush 1e5
 run 2 off crush2off -var crush 1e5
 run 4 on crush4 -var crush 1e5
+# crushing that rises with the spheres' confinement (pair_coeff ... confine
+# 2): the lagged per-atom stress travels with the atoms and to the ghosts
+# (forward each step, reverse sums with newton on): the same on 1 rank, 2
+# ranks newton off, 4 ranks newton on, and different from the bare crushing
+run 1 on conf -var crush 1e5 -var confine 2
+run 2 off conf2off -var crush 1e5 -var confine 2
+run 4 on conf4 -var crush 1e5 -var confine 2
 status=0
 posdiff() {  # largest coordinate difference of two position dumps (same atoms, sorted by id; 9 header lines)
   [ -s "$1" ] && [ -s "$2" ] || return 1
@@ -71,5 +78,15 @@ for t in crush2off crush4; do
 done
 d=$(posdiff pos_ref.dump pos_crush.dump) || { echo "FAIL: no crush positions"; status=1; }
 printf "crushing vs elastic contacts: positions max diff %.3g m (must exceed 1e-7 m)\n" "$d"
+awk -v d="$d" 'BEGIN { exit !(d > 1e-7) }' || status=1
+grep -q '^pair_coeff *\* \* macro 30e9 0.15 0.5 rolling 0 crush 1e5 0.2 confine 2$' log_conf ||
+  { echo "FAIL: -var confine 2 did not give pair_coeff ... crush 1e5 0.2 confine 2"; status=1; }
+for t in conf2off conf4; do
+  d=$(posdiff pos_conf.dump "pos_$t.dump") || { echo "FAIL: no $t positions"; status=1; }
+  printf "confined crushing, %s: positions max diff %.3g m (limit 1e-8 m)\n" "$t" "$d"
+  awk -v d="$d" 'BEGIN { exit (d > 1e-8) }' || status=1
+done
+d=$(posdiff pos_crush.dump pos_conf.dump) || { echo "FAIL: no confine positions"; status=1; }
+printf "confined vs bare crushing: positions max diff %.3g m (must exceed 1e-7 m)\n" "$d"
 awk -v d="$d" 'BEGIN { exit !(d > 1e-7) }' || status=1
 exit $status

@@ -29,7 +29,23 @@ echo "uninterrupted: $full"
 echo "restarted:     $cont"
 echo "with restart files every 30 steps: $per"
 status=0
-[ "$full" = "$cont" ] || { echo "FAIL: RESULT lines differ"; status=1; }
+# the RESULT lines equal to the last digit; with RESTART_ENERGY_TOL set
+# (crushing that rises with the confinement: the setup after read_restart
+# recomputes the step's yield forces, equal to rounding), the counts equal
+# and the energies within that relative tolerance
+if [ -z "${RESTART_ENERGY_TOL:-}" ]; then
+  [ "$full" = "$cont" ] || { echo "FAIL: RESULT lines differ"; status=1; }
+else
+  awk -v a="$full" -v b="$cont" -v tol="$RESTART_ENERGY_TOL" 'BEGIN {
+      n = split(a, x, " "); split(b, y, " ");
+      for (k = 1; k <= n; k++) {
+        split(x[k], p, "="); split(y[k], q, "=");
+        if (p[1] ~ /^e/) { d = p[2] - q[2]; if (d < 0) d = -d; s = (p[2] < 0 ? -p[2] : p[2]);
+          printf "%s: %s vs %s (rel diff %.3g, limit %s)\n", p[1], p[2], q[2], (s > 0 ? d / s : d), tol;
+          if (d > tol * s) bad = 1 }
+        else if (x[k] != y[k]) { printf "FAIL: %s vs %s\n", x[k], y[k]; bad = 1 } }
+      exit bad }' || { echo "FAIL: RESULT lines differ beyond RESTART_ENERGY_TOL"; status=1; }
+fi
 echo "$full" | grep -Eq 'tension=[1-9][0-9]* shear=[1-9]' || { echo "FAIL: need breakage in both modes"; status=1; }
 echo "$full" | grep -Eq 'epair=[1-9]' || { echo "FAIL: no contact forces (epair = 0)"; status=1; }
 # positions, velocities, spins: per column, max |a - b| over atoms relative
