@@ -73,6 +73,7 @@ function(runwaydem_style_test name)
   target_link_libraries(${name} PRIVATE LAMMPS::lammps MPI::MPI_CXX GTest::gtest runwaydem_core)
   target_include_directories(${name} PRIVATE ${LAMMPS_HEADER_DIRS} ${CMAKE_CURRENT_SOURCE_DIR})
   set_target_properties(${name} PROPERTIES BUILD_RPATH "${LAMMPS_STOCK_DIR}/install/lib")
+  target_compile_definitions(${name} PRIVATE FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
   add_dependencies(${name} runwaydemplugin)
 endfunction()
 

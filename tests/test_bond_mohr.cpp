@@ -635,6 +635,26 @@ TEST_F(BondMohrTest, ConfinementRaisesCrushingStrength)
   EXPECT_NEAR(fx(1), -sigma * D * D, 1e-9 * sigma * D * D);
 }
 
+// a restart file of the layout before confine (no marker; written by
+// tests/fixtures/restart/make_layout1.in): read with confine 0, the other
+// coefficients and the contact as written (crush 50 N, lock 0.5, harden 3,
+// overlap 1e-5 m: F = F_c + h F_c / delta_L delta_p by hand)
+TEST_F(BondMohrTest, OldRestartLayoutReadsWithoutConfine)
+{
+  command(std::string("read_restart ") + FIXTURES + "/restart/mohr_contact_layout1.restart");
+  for (const char *name : {"crush", "lock", "harden", "confine"})
+    ASSERT_NE(lmp->force->pair->extract(name, dim), nullptr) << name;
+  auto coeff = [&](const char *name) { return static_cast<double **>(lmp->force->pair->extract(name, dim))[1][1]; };
+  EXPECT_DOUBLE_EQ(coeff("crush"), 50.0);
+  EXPECT_DOUBLE_EQ(coeff("lock"), 0.5);
+  EXPECT_DOUBLE_EQ(coeff("harden"), 3.0);
+  EXPECT_DOUBLE_EQ(coeff("confine"), 0.0);
+  command("run 1 post no");
+  const double fc = 50.0, c = 1e-5, dlock = 0.5 * D / 2, slope = 3.0 * fc / dlock;
+  const double dp = (KN * c - fc) / (KN + slope);
+  EXPECT_NEAR(std::fabs(fx(1)), fc + slope * dp, 1e-6 * fc);
+}
+
 // single() (compute pair/local) reads the contact history as compute()
 // does: after crushing to c2 and unloading to c3, then sliding one step in
 // y, it gives the force compute() put on atom 1 (normal fforce * del plus
