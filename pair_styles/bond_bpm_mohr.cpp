@@ -21,6 +21,7 @@
 
 #include "material.h"
 #include "mohr_common.h"
+#include "pair_mohr_contact.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -73,6 +74,7 @@ BondBPMMohr::BondBPMMohr(LAMMPS *_lmp) :
 
   for (int k = 0; k < 3; k++) nbroken_local[k] = nbroken_global[k] = 0.0;
   omega2_max = 0.0;
+  pair_confine = nullptr;
   break_mode = break_fn = break_fs = 0.0;
 }
 
@@ -282,6 +284,21 @@ inline void BondBPMMohr::apply_force(int i1, int i2, int nlocal, int newton_bond
 }
 
 /* ----------------------------------------------------------------------
+   the bond's part of the spheres' confinement (pair_coeff mohr/contact ...
+   confine k, pair_mohr_contact.cpp): a Fn about each centre, Fn = f.n the
+   normal force (compression positive), for owned spheres (newton bond is
+   off: each rank computes the bonds of its atoms)
+------------------------------------------------------------------------- */
+
+inline void BondBPMMohr::add_confinement(double *csum, int i1, int i2, int nlocal, const BondKinematics &k,
+                                         const double f[3]) const
+{
+  const double fn = f[0] * k.n[0] + f[1] * k.n[1] + f[2] * k.n[2];
+  if (i1 < nlocal) csum[i1] += k.a1 * fn;
+  if (i2 < nlocal) csum[i2] += k.a2 * fn;
+}
+
+/* ----------------------------------------------------------------------
    a bond fails: its state for store/local (mode, Fn, |Fs|) and the counts
    (on one rank only: the owner of i1, or every rank with newton bond on)
 ------------------------------------------------------------------------- */
@@ -336,6 +353,8 @@ void BondBPMMohr::compute(int eflag, int vflag)
   double **bondstore = fix_bond_history->bondstore;
   const bool advice = update->setupflag != 0;
   double w2max = 0.0;
+  // the pair's confinement sums of this step, open when it has confine k
+  double *csum = pair_confine ? pair_confine->confinement_sums() : nullptr;
 
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
@@ -396,6 +415,7 @@ void BondBPMMohr::compute(int eflag, int vflag)
     double fb[3], ft[3];
     bond_force(type, i1, i2, k, load, kn_b, sv, keep, fb, ft);
     apply_force(i1, i2, nlocal, newton_bond, k, fb, ft);
+    if (csum) add_confinement(csum, i1, i2, nlocal, k, fb);
 
     if (evflag) {
       const double keep_n = load.xn > 0.0 ? keep : 1.0;
@@ -405,6 +425,7 @@ void BondBPMMohr::compute(int eflag, int vflag)
   }
 
   if (hybrid_flag) fix_bond_history->uncompress_history();
+  if (pair_confine) pair_confine->confinement_close();
 
   if (advice) {
     MPI_Allreduce(&w2max, &omega2_max, 1, MPI_DOUBLE, MPI_MAX, world);
@@ -574,6 +595,7 @@ void BondBPMMohr::init_style()
                "sphere or bpm/sphere)");
 
   rot_flag = (atom->omega_flag && atom->torque_flag) ? 1 : 0;
+  pair_confine = dynamic_cast<PairMohrContact *>(force->pair_match("mohr/contact", 1, 0));
   sync_counts();
   laws.assign(atom->nbondtypes + 1, MohrBond::FailureLaw());
   for (int i = 1; i <= atom->nbondtypes; i++)

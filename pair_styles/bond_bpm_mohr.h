@@ -43,6 +43,7 @@ class BondBPMMohr : public BondBPM {
   double nbroken_global[3];
   // largest Kn/m_eff over the bonds of this rank at the last setup (for time step advice)
   double omega2_max;
+  class PairMohrContact *pair_confine;    // pair mohr/contact whose confinement sums take the bonds (or nullptr)
 
  protected:
   int *mode;                                    // MohrCommon::MICRO or MACRO per type
@@ -79,6 +80,7 @@ class BondBPMMohr : public BondBPM {
                   const double[3], double, double[3], double[3]) const;
   void apply_force(int, int, int, int, const BondKinematics &, const double[3], const double[3]) const;
   void record_break(int, const MohrBond::BondLoad &, bool);
+  void add_confinement(double *, int, int, int, const BondKinematics &, const double[3]) const;
   void timestep_advice();
   void sync_counts();
 

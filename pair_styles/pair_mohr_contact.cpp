@@ -37,7 +37,7 @@ using namespace LAMMPS_NS;
 
 PairMohrContact::PairMohrContact(LAMMPS *lmp) :
     PairGranHookeHistory(lmp), model(new MohrContactModel(lmp)), pacc(nullptr),
-    pnext(nullptr), pused_vec(nullptr), nmax_acc(0)
+    pnext(nullptr), pused_vec(nullptr), nmax_acc(0), summing(false), bond_closes(false)
 {
   // contact history: the shear spring (3) and the plastic overlap delta_p (1);
   // on a transfer to the partner the shear changes sign, delta_p does not
@@ -156,7 +156,7 @@ void PairMohrContact::compute(int eflag, int vflag)
       c.n[1] = dely * rinv;
       c.n[2] = delz * rinv;
       c.hist = shear;
-      if (confined) c.pconf = 0.5 * (pused[i] + pused[j]);
+      if (confined) c.pconf = MAX(0.0, 0.5 * (pused[i] + pused[j]));    // tension does not weaken
       touch[jj] = 1;
       model->contact_force(c, out);
 
@@ -187,17 +187,19 @@ void PairMohrContact::compute(int eflag, int vflag)
     }
   }
 
-  if (confined) confinement_end();
+  if (confined && !bond_closes) confinement_close();
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ----------------------------------------------------------------------
    the spheres' confinement for pair_coeff ... confine k, lagged one step:
    p_next[i] = sum_c a_c Fn_c / (4 pi R_i^3), the mean stress in sphere i
-   from its contacts' normal forces (the particle stress (1/V) sum_c
-   x_c (x) f_c, Christoffersen et al. 1981; tangential forces add nothing
-   to its trace on a sphere), and p_used[i] the value this step's contacts
-   see. Both are per-atom vectors of a fix property/atom (they migrate with
+   from the normal forces of its contacts and, with bond_style bpm/mohr,
+   its bonds (the particle stress (1/V) sum_c x_c (x) f_c, Christoffersen
+   et al. 1981; tangential forces add nothing to its trace on a sphere;
+   compression positive), and p_used[i] the value this step's contacts
+   see. The bond style runs after the pair in a step: it adds its bonds
+   to the open sums and closes them (confinement_close). Both are per-atom vectors of a fix property/atom (they migrate with
    the atoms and are kept in restart files). A step copies p_next into
    p_used first; the setup of a run does not, so that it recomputes the
    forces of the step it starts from with the confinement they had.
@@ -240,6 +242,9 @@ double *PairMohrContact::confinement_begin()
   pnext = atom->dvector[inext];
   pused_vec = atom->dvector[iused];
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  if (summing)
+    error->all(FLERR, "Pair mohr/contact: the confinement sums of the last force computation were not "
+                      "closed (bond style {} did not run after the pair)", force->bond_style);
   if (!update->setupflag)
     for (int i = 0; i < nlocal; i++) pused_vec[i] = pnext[i];
   comm->forward_comm(this);
@@ -249,11 +254,14 @@ double *PairMohrContact::confinement_begin()
     memory->create(pacc, nmax_acc, "pair:mohr_confine_acc");
   }
   for (int i = 0; i < nall; i++) pacc[i] = 0.0;
+  summing = true;
   return pused_vec;
 }
 
-void PairMohrContact::confinement_end()
+void PairMohrContact::confinement_close()
 {
+  if (!summing) return;
+  summing = false;
   if (force->newton_pair) comm->reverse_comm(this);
   const double *radius = atom->radius;
   constexpr double FOUR_PI = 4.0 * 3.14159265358979323846;
@@ -271,7 +279,7 @@ double PairMohrContact::confinement_used(int i, int j) const
   const int iused = atom->find_custom((confine_name() + "_used").c_str(), flag, cols);
   if (iused < 0) return 0.0;
   const double *p = atom->dvector[iused];
-  return 0.5 * (p[i] + p[j]);
+  return MAX(0.0, 0.5 * (p[i] + p[j]));
 }
 
 // forward: p_used to the ghosts (and gran/hooke/history's pack of the rigid
@@ -377,6 +385,10 @@ void PairMohrContact::init_style()
   comm_forward = 1;
   comm_reverse = 1;
   if (model->confined()) confinement_fix();
+  // the bond style finds this pair as pair_match("mohr/contact", 1, 0) (one instance)
+  bond_closes = model->confined() && force->bond && force->bond_match("bpm/mohr") &&
+      force->pair_match("mohr/contact", 1, 0) == this;
+  summing = false;
 }
 
 /* ---------------------------------------------------------------------- */

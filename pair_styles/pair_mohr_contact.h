@@ -43,6 +43,10 @@ class PairMohrContact : public PairGranHookeHistory {
   double single(int, int, int, int, double, double, double, double &) override;
   void transfer_history(double *, double *, int, int) override;
   void *extract(const char *, int &) override;
+  // a bond style adds its bonds' a Fn to this step's confinement sums
+  // (nullptr: none open) and closes them after its loop (bond_style bpm/mohr)
+  double *confinement_sums() { return summing ? pacc : nullptr; }
+  void confinement_close();
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;
@@ -58,12 +62,13 @@ class PairMohrContact : public PairGranHookeHistory {
   double *pacc;              // this step's sum of a Fn per sphere, owned and ghost
   double *pnext, *pused_vec;    // the fix's vectors during compute()
   int nmax_acc;
+  bool summing;         // this step's sums are open (compute() ran, not yet closed)
+  bool bond_closes;     // bond_style bpm/mohr adds its bonds and closes the sums
   void confinement_fix();
   std::string confine_fix_id() const;
   std::string confine_name() const;
   std::string confine_suffix() const;
   double *confinement_begin();
-  void confinement_end();
   double confinement_used(int, int) const;
 
   // atoms i and j as the contact law sees them (not r, n, the history)

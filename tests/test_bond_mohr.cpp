@@ -635,6 +635,35 @@ TEST_F(BondMohrTest, ConfinementRaisesCrushingStrength)
   EXPECT_NEAR(fx(1), -sigma * D * D, 1e-9 * sigma * D * D);
 }
 
+// the confinement counts bonds too: two bonded spheres (bpm/mohr, micro
+// Kn) pushed together by c carry Fn = Kn c through the bond alone (the
+// bonded pair is no contact), and each sphere's particle stress is
+// a Fn / (4 pi R^3) with the bond's lever arm a = r R / (R + R) = (D - c) / 2;
+// a stretched bond gives a negative one (tension)
+TEST_F(BondMohrTest, ConfinementCountsBondForces)
+{
+  two_particles();
+  commands({"pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP) + " crush 50 0.5 confine 1",
+            "group two id 2", "run 0 post no"});
+  const double R = 0.5 * D, FOUR_PI_R3 = 4.0 * M_PI * R * R * R;
+  auto confinement = [&](int tag) {
+    int flag = 0, cols = 0;
+    const int index = lmp->atom->find_custom("mohr_confine", flag, cols);
+    EXPECT_GE(index, 0);
+    return (index < 0) ? 0.0 : lmp->atom->dvector[index][local(tag)];
+  };
+  for (double c : {2e-7, -2e-7}) {
+    command("displace_atoms two move " + fmtd(-c) + " 0 0 units box");
+    command("run 1 post no");
+    ASSERT_EQ(broken(0), 0.0);
+    const double fn = KN * c, p = 0.5 * (D - c) * fn / FOUR_PI_R3;
+    EXPECT_NEAR(fx(2), fn, 1e-6 * std::fabs(fn)) << "the bond's force";
+    EXPECT_NEAR(confinement(1), p, 1e-6 * std::fabs(p)) << "c = " << c;
+    EXPECT_NEAR(confinement(2), p, 1e-6 * std::fabs(p)) << "c = " << c;
+    command("displace_atoms two move " + fmtd(c) + " 0 0 units box");
+  }
+}
+
 // a restart file of the layout before confine (no marker; written by
 // tests/fixtures/restart/make_layout1.in): read with confine 0, the other
 // coefficients and the contact as written (crush 50 N, lock 0.5, harden 3,
@@ -653,6 +682,41 @@ TEST_F(BondMohrTest, OldRestartLayoutReadsWithoutConfine)
   const double fc = 50.0, c = 1e-5, dlock = 0.5 * D / 2, slope = 3.0 * fc / dlock;
   const double dp = (KN * c - fc) / (KN + slope);
   EXPECT_NEAR(std::fabs(fx(1)), fc + slope * dp, 1e-6 * fc);
+}
+
+// a restart file whose pair record carries a layout marker this build does
+// not know is refused by name: the file written here, its marker (-2, the
+// first int after the style name) rewritten to -7
+TEST_F(BondMohrTest, UnknownRestartLayoutIsRefused)
+{
+  commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off", "comm_modify vel yes",
+            "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1", "create_box 1 box", "create_atoms 1 single 0 0 0",
+            "set type 1 diameter " + fmtd(D), "set type 1 density 2380", "pair_style mohr/contact",
+            "pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP)});
+  const std::string rfile = "layout_" + std::to_string(::getpid()) + ".restart";
+  command("write_restart " + rfile);
+  std::string bytes;
+  {
+    FILE *fp = std::fopen(rfile.c_str(), "rb");
+    ASSERT_NE(fp, nullptr);
+    char buf[4096];
+    size_t n;
+    while ((n = std::fread(buf, 1, sizeof(buf), fp)) > 0) bytes.append(buf, n);
+    std::fclose(fp);
+  }
+  const size_t style = bytes.rfind("mohr/contact");
+  ASSERT_NE(style, std::string::npos);
+  const int marker = -2, other = -7;
+  const size_t at = bytes.find(std::string(reinterpret_cast<const char *>(&marker), sizeof(int)), style);
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at, sizeof(int), std::string(reinterpret_cast<const char *>(&other), sizeof(int)));
+  FILE *fp = std::fopen(rfile.c_str(), "wb");
+  ASSERT_NE(fp, nullptr);
+  std::fwrite(bytes.data(), 1, bytes.size(), fp);
+  std::fclose(fp);
+  command("clear");
+  TEST_FAILURE("restart file of an unknown layout -7 \\(this build writes -2\\)", command("read_restart " + rfile));
+  std::remove(rfile.c_str());
 }
 
 // single() (compute pair/local) reads the contact history as compute()
