@@ -449,3 +449,7 @@ add_test(NAME deck_dif COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_dif.sh ${CM
 set_tests_properties(deck_dif PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600 PASS_REGULAR_EXPRESSION "PASS")
 add_test(NAME deck_compaction COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_compaction.sh ${CMAKE_BINARY_DIR}/lmp ${CMAKE_SOURCE_DIR}/decks)
 set_tests_properties(deck_compaction PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 600)
+
+# doc/results' gather scripts (resistance fits, quasi-static screens) on hand-made folders
+add_test(NAME gather_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_gather.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(gather_scripts PROPERTIES PASS_REGULAR_EXPRESSION "PASS: gather scripts" TIMEOUT 60)

@@ -11,7 +11,14 @@
 # measured copies are in doc/results/). A run whose log holds its RESULT
 # line is not run again (resumable: rerun the same command after a stop).
 #
-#   bash references.sh [-w WORKDIR] [-p PARAMS] [-- LAMMPS ARGS]
+#   bash references.sh [-w WORKDIR] [-p PARAMS] [-s] [-- LAMMPS ARGS]
+#
+# -s (screen): only the compaction and the 50 MPa triaxial test, both on
+# the 7 cm flat cube at the decks' default loading (about 6 minutes on one
+# core): screen.csv with the triaxial peak against Richart's, the pressure
+# at 1% and 5% volumetric strain and the strain at 0.8 GPa against HJC,
+# the measures a candidate contact law is screened by (doc/results/
+# gather_crush_references.py gathers several folders into one table).
 #
 # Defaults: the work folder references/ in the current folder, this
 # folder's concrete_calibrated.params; 1 rank, one run at a time; lmp from
@@ -19,12 +26,13 @@
 # machine (the compaction 5, the four triaxial tests 2 each).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-work=references params=$here/concrete_calibrated.params
+work=references params=$here/concrete_calibrated.params screen=no
 usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; }
 while [ $# -gt 0 ]; do
   case $1 in
     -w) work=$2; shift 2 ;;
     -p) params=$2; shift 2 ;;
+    -s) screen=yes; shift ;;
     -h|--help) usage; exit 0 ;;
     --) shift; break ;;
     *) echo "references.sh: error: unknown option '$1' (see --help)" >&2; exit 2 ;;
@@ -53,8 +61,24 @@ pack() {    # pack <data> <size>
   "$lmp" -in "$decks/prep/pack.in" -var lx "$2" -var ly "$2" -var lz "$2" -var faces flat -var out "$1" \
     -screen none -log "log_pack_$1" || { echo "references.sh: error: pack.in failed (log_pack_$1)" >&2; exit 1; }
 }
-pack cube10f.data 0.1
 pack cubef.data 0.07
+# ---- the screen: compaction and the 50 MPa triaxial test on the 7 cm cube
+val() { grep '^RESULT' "$1" | tail -n 1 | tr ' ' '\n' | sed -n "s/^$2=//p"; }
+if [ $screen = yes ]; then
+  run log_screen_compaction compaction.in -var data cubef.data -var out screen_compaction.csv
+  run log_screen_50MPa triaxial.in -var data cubef.data -var pconf 50e6 -var out screen_triaxial_50MPa.csv
+  richart=$(awk 'BEGIN { printf "%.6g", 23e6 + (4.1 - 1) * 50e6 }')    # q = sigma_1 - sigma_3 of Richart's sigma_1
+  {
+    echo "q_peak_50MPa,q_over_richart,p_at_1pct_MPa,p_at_5pct_MPa,strain_at_plock,args"
+    awk -v q="$(val log_screen_50MPa q_peak_Pa)" -v r="$richart" -v p1="$(val log_screen_compaction p_at_1pct_Pa)" \
+        -v p5="$(val log_screen_compaction p_at_5pct_Pa)" -v e="$(val log_screen_compaction strain_at_plock)" -v a="$*" \
+        'BEGIN { printf "%.1f,%.2f,%.0f,%.0f,%.3f,%s\n", q / 1e6, q / r, p1 / 1e6, p5 / 1e6, e, a }'
+  } > screen.csv
+  echo "references.sh: $work/screen.csv"
+  cat screen.csv
+  exit 0
+fi
+pack cube10f.data 0.1
 run log_compaction compaction.in -var data cube10f.data -var out compaction.csv
 tri=(-var data cubef.data -var rate 0.05)
 run log_0MPa uniaxial.in "${tri[@]}" -var image no -var out uniaxial_0MPa.csv
@@ -63,7 +87,6 @@ for p in 10 50 100 200; do
 done
 
 # ---- the tables: the measured numbers beside the references
-val() { grep '^RESULT' "$1" | tail -n 1 | tr ' ' '\n' | sed -n "s/^$2=//p"; }
 # HJC (scaled) at a volumetric strain, and the strain at a pressure, by
 # linear interpolation in the reference table
 hjc_p() { awk -F, -v e="$1" '!/^#/ && $1 != "mu" { if ($2 >= e && n) { printf "%.6g", p0 + ($3 - p0) * (e - e0) / ($2 - e0); exit } e0 = $2; p0 = $3; n = 1 }' "$ref"; }

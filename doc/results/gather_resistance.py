@@ -48,7 +48,7 @@ def main(argv):
         return 0 if len(argv) > 1 and argv[1] in ("-h", "--help") else 2
     out = [gather(s) for s in argv[2:]]
     with open(argv[1], "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(out[0].keys()))
+        w = csv.DictWriter(f, fieldnames=list(out[0].keys()), lineterminator="\n")
         w.writeheader()
         w.writerows(out)
     print(f"gather_resistance: {len(out)} rows -> {argv[1]}")

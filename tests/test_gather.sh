@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# doc/results' gather scripts on hand-made run folders: the rows they write
+# from a resistance.csv (dem-resistance) and a screen.csv (references.sh -s),
+# and their refusals (a missing folder, a malformed spec, a bad file).
+#   test_gather.sh <source-dir>
+src=$1
+source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
+status=0
+fail() { echo "FAIL: $*"; status=1; }
+mkdir -p res scr bad
+cat > res/resistance.csv <<'CSV'
+from_m,to_m,run,velocity_m_s,rho_v2_MPa,sigma_MPa,fit_R_MPa,fit_N,fit_rms_MPa
+0.15,0.23,res/v150,150,53.55,183.3,100.0,1.5,10.0
+0.23,0.30,res/v150,150,53.55,200.0,120.0,1.7,12.0
+all,all,res/v150,150,53.55,190.0,110.04,1.604,11.26
+all,all,res/v400,400,380.8,700.0,110.04,1.604,11.26
+CSV
+printf 'q_peak_50MPa,q_over_richart,p_at_1pct_MPa,p_at_5pct_MPa,strain_at_plock,args\n136.2,0.77,103,182,0.110,-var c_crush 23e6 -var c_lock 0.05\n' > scr/screen.csv
+printf 'q_peak_50MPa,args\n1,x\n' > bad/screen.csv
+python3 "$src/doc/results/gather_resistance.py" r.csv 'the law|res|-var c_crush 23e6' || fail "gather_resistance"
+grep -qx 'the law,-var c_crush 23e6,150 400,110.0,1.60,11.3,100-120,1.50-1.70' r.csv ||
+  { fail "gather_resistance row"; cat r.csv; }
+python3 "$src/doc/results/gather_crush_references.py" c.csv 'lock 0.05|scr' || fail "gather_crush_references"
+grep -qx 'lock 0.05,136.2,0.77,103,182,0.110,-var c_crush 23e6 -var c_lock 0.05' c.csv ||
+  { fail "gather_crush_references row"; cat c.csv; }
+refused() {  # refused <pattern> <command...>: non-zero exit and the message
+  local pat=$1; shift
+  out=$("$@" 2>&1) && { fail "accepted: $*"; return; }
+  echo "$out" | grep -q -- "$pat" || fail "message of '$*' lacks '$pat': $out"
+}
+refused "nothere/screen.csv: no such file" python3 "$src/doc/results/gather_crush_references.py" x.csv 'n|nothere'
+refused "expected NAME|WORKDIR" python3 "$src/doc/results/gather_crush_references.py" x.csv 'noname'
+refused "expected one row with columns" python3 "$src/doc/results/gather_crush_references.py" x.csv 'b|bad'
+refused "nothere/resistance.csv: no such file" python3 "$src/doc/results/gather_resistance.py" x.csv 'n|nothere|'
+refused "expected NAME|WORKDIR|ARGS" python3 "$src/doc/results/gather_resistance.py" x.csv 'n|res'
+refused "unknown option '-x'" bash "$src/decks/calibration/references.sh" -x
+[ $status = 0 ] && echo "PASS: gather scripts"
+exit $status
