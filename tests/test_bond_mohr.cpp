@@ -39,6 +39,26 @@ class BondMohrTest : public LAMMPSTest {
               "create_bonds/gap all all 1 0.01", "compute nb all bpm/mohr/broken",
               "timestep " + fmtd(dt), "thermo_style custom step ebond epair c_nb[1]"});
   }
+  // two unbonded spheres of diameter D touching along x, pair_coeff micro
+  // with more keywords (crushing), group two = atom 2; overlap_to(c) moves
+  // atom 2 by hand to overlap c and runs one step (no integrator)
+  void two_unbonded(const std::string &keywords)
+  {
+    commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off",
+              "comm_modify vel yes", "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1", "create_box 1 box",
+              "create_atoms 1 single 0 0 0", "create_atoms 1 single " + fmtd(D) + " 0 0",
+              "set type 1 diameter " + fmtd(D), "set type 1 density 2380", "pair_style mohr/contact",
+              "pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP) + " " + keywords,
+              "group two id 2", "timestep 1e-7"});
+    at = 0.0;
+  }
+  double at = 0.0;    // atom 2's overlap now
+  void overlap_to(double c)
+  {
+    command("displace_atoms two move " + fmtd(at - c) + " 0 0 units box");
+    at = c;
+    command("run 1 post no");
+  }
   double fx(int tag) { return lmp->atom->f[local(tag)][0]; }
   double fy(int tag) { return lmp->atom->f[local(tag)][1]; }
   double broken(int k) { return compute_vector("nb", k); }
@@ -433,25 +453,13 @@ TEST_F(BondMohrTest, CrushCapsContactForceAndKeepsPlasticOverlap)
 {
   const double fc = 50.0, lock = 0.01;    // F_c = 50 N: Kn c reaches it at c = 3.3e-7 m
   const double dlock = lock * D / 2;       // 5e-5 m of plastic overlap at most
-  commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off",
-            "comm_modify vel yes", "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1", "create_box 1 box",
-            "create_atoms 1 single 0 0 0", "create_atoms 1 single " + fmtd(D) + " 0 0",
-            "set type 1 diameter " + fmtd(D), "set type 1 density 2380", "pair_style mohr/contact",
-            "pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP) + " crush " + fmtd(fc) +
-                " " + fmtd(lock),
-            "group two id 2", "timestep 1e-7"});
+  two_unbonded("crush " + fmtd(fc) + " " + fmtd(lock));
   auto *pc = static_cast<double **>(lmp->force->pair->extract("crush", dim));
   auto *pl = static_cast<double **>(lmp->force->pair->extract("lock", dim));
   ASSERT_NE(pc, nullptr);
   ASSERT_NE(pl, nullptr);
   EXPECT_DOUBLE_EQ(pc[1][1], fc);
   EXPECT_DOUBLE_EQ(pl[1][1], lock);
-  double at = 0.0;    // atom 2's overlap now
-  auto overlap_to = [&](double c) {
-    command("displace_atoms two move " + fmtd(at - c) + " 0 0 units box");
-    at = c;
-    command("run 1 post no");
-  };
   // elastic below the cap
   const double c1 = 2e-7;
   overlap_to(c1);
@@ -510,22 +518,10 @@ TEST_F(BondMohrTest, CrushHardensLinearlyToTheLock)
   const double fc = 50.0, lock = 0.01, h = 3.0;
   const double dlock = lock * D / 2;      // 5e-5 m
   const double slope = h * fc / dlock;    // dF_y / d delta_p = 3e6 N/m
-  commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off",
-            "comm_modify vel yes", "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1", "create_box 1 box",
-            "create_atoms 1 single 0 0 0", "create_atoms 1 single " + fmtd(D) + " 0 0",
-            "set type 1 diameter " + fmtd(D), "set type 1 density 2380", "pair_style mohr/contact",
-            "pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP) + " crush " + fmtd(fc) +
-                " " + fmtd(lock) + " harden " + fmtd(h),
-            "group two id 2", "timestep 1e-7"});
+  two_unbonded("crush " + fmtd(fc) + " " + fmtd(lock) + " harden " + fmtd(h));
   auto *ph = static_cast<double **>(lmp->force->pair->extract("harden", dim));
   ASSERT_NE(ph, nullptr);
   EXPECT_DOUBLE_EQ(ph[1][1], h);
-  double at = 0.0;
-  auto overlap_to = [&](double c) {
-    command("displace_atoms two move " + fmtd(at - c) + " 0 0 units box");
-    at = c;
-    command("run 1 post no");
-  };
   // elastic below F_c, as without hardening
   overlap_to(2e-7);
   EXPECT_NEAR(fx(1), -KN * 2e-7, 1e-9 * KN * 2e-7);
@@ -579,22 +575,10 @@ TEST_F(BondMohrTest, ConfinementRaisesCrushingStrength)
   const double fc = 50.0, lock = 0.5, k = 2.0, R = 0.5 * D;
   const double FOUR_PI_R3 = 4.0 * M_PI * R * R * R;
   auto g = [&](double c) { return k * D * D * (R - 0.5 * c) / FOUR_PI_R3; };
-  commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off",
-            "comm_modify vel yes", "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1", "create_box 1 box",
-            "create_atoms 1 single 0 0 0", "create_atoms 1 single " + fmtd(D) + " 0 0",
-            "set type 1 diameter " + fmtd(D), "set type 1 density 2380", "pair_style mohr/contact",
-            "pair_coeff * * micro " + fmtd(KN) + " " + fmtd(KS) + " " + fmtd(MUP) + " crush " + fmtd(fc) +
-                " " + fmtd(lock) + " confine " + fmtd(k),
-            "group two id 2", "timestep 1e-7"});
+  two_unbonded("crush " + fmtd(fc) + " " + fmtd(lock) + " confine " + fmtd(k));
   auto *pk = static_cast<double **>(lmp->force->pair->extract("confine", dim));
   ASSERT_NE(pk, nullptr);
   EXPECT_DOUBLE_EQ(pk[1][1], k);
-  double at = 0.0;
-  auto overlap_to = [&](double c) {
-    command("displace_atoms two move " + fmtd(at - c) + " 0 0 units box");
-    at = c;
-    command("run 1 post no");
-  };
   auto confinement = [&](const char *name, int tag) {
     int flag = 0, cols = 0;
     const int index = lmp->atom->find_custom(name, flag, cols);

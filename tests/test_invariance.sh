@@ -63,30 +63,30 @@ for t in np1off np2 np4 np2off; do
   awk -v a="$broken_ref" -v b="$b" -v t="$t" 'BEGIN { d=(a-b)/a; if (d<0) d=-d;
       printf "%s broken bonds %s vs %s (rel diff %.4f)\n", t, b, a, d; exit (d > 0.01) }' || status=1
 done
-d=$(posdiff pos_roll.dump pos_roll2off.dump) || { echo "FAIL: no rolling positions"; status=1; }
-printf "rolling friction, 2 ranks newton off: positions max diff %.3g m (limit 1e-8 m)\n" "$d"
-awk -v d="$d" 'BEGIN { exit (d > 1e-8) }' || status=1
-d=$(posdiff pos_spin.dump pos_roll.dump) || { echo "FAIL: no spin positions"; status=1; }
-printf "rolling friction vs none: positions max diff %.3g m (must exceed 1e-7 m)\n" "$d"
-awk -v d="$d" 'BEGIN { exit !(d > 1e-7) }' || status=1
-grep -q '^pair_coeff *\* \* macro 30e9 0.15 0.5 rolling 0 crush 1e5 0.2$' log_crush ||
-  { echo "FAIL: -var crush 1e5 did not give pair_coeff ... crush 1e5 0.2"; status=1; }
-for t in crush2off crush4; do
-  d=$(posdiff pos_crush.dump "pos_$t.dump") || { echo "FAIL: no $t positions"; status=1; }
-  printf "crushing, %s: positions max diff %.3g m (limit 1e-8 m)\n" "$t" "$d"
-  awk -v d="$d" 'BEGIN { exit (d > 1e-8) }' || status=1
-done
-d=$(posdiff pos_ref.dump pos_crush.dump) || { echo "FAIL: no crush positions"; status=1; }
-printf "crushing vs elastic contacts: positions max diff %.3g m (must exceed 1e-7 m)\n" "$d"
-awk -v d="$d" 'BEGIN { exit !(d > 1e-7) }' || status=1
-grep -q '^pair_coeff *\* \* macro 30e9 0.15 0.5 rolling 0 crush 1e5 0.2 confine 2$' log_conf ||
-  { echo "FAIL: -var confine 2 did not give pair_coeff ... crush 1e5 0.2 confine 2"; status=1; }
-for t in conf2off conf4; do
-  d=$(posdiff pos_conf.dump "pos_$t.dump") || { echo "FAIL: no $t positions"; status=1; }
-  printf "confined crushing, %s: positions max diff %.3g m (limit 1e-8 m)\n" "$t" "$d"
-  awk -v d="$d" 'BEGIN { exit (d > 1e-8) }' || status=1
-done
-d=$(posdiff pos_crush.dump pos_conf.dump) || { echo "FAIL: no confine positions"; status=1; }
-printf "confined vs bare crushing: positions max diff %.3g m (must exceed 1e-7 m)\n" "$d"
-awk -v d="$d" 'BEGIN { exit !(d > 1e-7) }' || status=1
+same() {  # same <what> <reference tag> <tag>...: positions within 1e-8 m
+  local what=$1 ref=$2 t d; shift 2
+  for t in "$@"; do
+    d=$(posdiff "pos_$ref.dump" "pos_$t.dump") || { echo "FAIL: no $t positions"; status=1; continue; }
+    printf "%s, %s: positions max diff %.3g m (limit 1e-8 m)\n" "$what" "$t" "$d"
+    awk -v d="$d" 'BEGIN { exit (d > 1e-8) }' || status=1
+  done
+}
+differs() {  # differs <what> <tag a> <tag b>: the law changed the run (positions apart by more than 1e-7 m)
+  local d
+  d=$(posdiff "pos_$2.dump" "pos_$3.dump") || { echo "FAIL: no $2/$3 positions"; status=1; return; }
+  printf "%s: positions max diff %.3g m (must exceed 1e-7 m)\n" "$1" "$d"
+  awk -v d="$d" 'BEGIN { exit !(d > 1e-7) }' || status=1
+}
+keywords() {  # keywords <log> <pair_coeff tail>: the deck wrote the pair_coeff line the variables ask for
+  grep -q "^pair_coeff *\\* \\* macro 30e9 0.15 0.5 rolling 0 $2\$" "$1" ||
+    { echo "FAIL: $1 has no pair_coeff ... $2"; status=1; }
+}
+same "rolling friction" roll roll2off
+differs "rolling friction vs none" spin roll
+keywords log_crush "crush 1e5 0.2"
+same crushing crush crush2off crush4
+differs "crushing vs elastic contacts" ref crush
+keywords log_conf "crush 1e5 0.2 confine 2"
+same "confined crushing" conf conf2off conf4
+differs "confined vs bare crushing" crush conf
 exit $status

@@ -13,6 +13,8 @@ import csv
 import pathlib
 import sys
 
+import gather_common
+
 COLUMNS = ["q_peak_50MPa", "q_over_richart", "p_at_1pct_MPa", "p_at_5pct_MPa", "strain_at_plock", "args"]
 
 
@@ -32,18 +34,5 @@ def gather(spec):
     return row
 
 
-def main(argv):
-    if len(argv) < 3 or argv[1] in ("-h", "--help"):
-        print(__doc__.strip())
-        return 0 if len(argv) > 1 and argv[1] in ("-h", "--help") else 2
-    rows = [gather(spec) for spec in argv[2:]]
-    with open(argv[1], "w", newline="") as out:
-        w = csv.DictWriter(out, fieldnames=["variant"] + COLUMNS, lineterminator="\n")
-        w.writeheader()
-        w.writerows(rows)
-    print(f"gather_crush_references: {len(rows)} rows -> {argv[1]}")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(gather_common.run(sys.argv, __doc__, gather, "gather_crush_references"))

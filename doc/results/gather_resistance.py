@@ -13,6 +13,8 @@ import csv
 import pathlib
 import sys
 
+import gather_common
+
 
 def gather(spec):
     try:
@@ -42,18 +44,5 @@ def gather(spec):
     }
 
 
-def main(argv):
-    if len(argv) < 3 or argv[1] in ("-h", "--help"):
-        print(__doc__.strip())
-        return 0 if len(argv) > 1 and argv[1] in ("-h", "--help") else 2
-    out = [gather(s) for s in argv[2:]]
-    with open(argv[1], "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(out[0].keys()), lineterminator="\n")
-        w.writeheader()
-        w.writerows(out)
-    print(f"gather_resistance: {len(out)} rows -> {argv[1]}")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(gather_common.run(sys.argv, __doc__, gather, "gather_resistance"))
