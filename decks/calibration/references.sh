@@ -14,8 +14,8 @@
 #   bash references.sh [-w WORKDIR] [-p PARAMS] [-s] [-- LAMMPS ARGS]
 #
 # -s (screen): only the compaction and the 50 MPa triaxial test, both on
-# the 7 cm flat cube at the decks' default loading (about 6 minutes on one
-# core): screen.csv with the triaxial peak against Richart's, the pressure
+# the 7 cm flat cube, the triaxial test loaded as the envelope's (about 6
+# minutes on one core): screen.csv with the triaxial peak against Richart's, the pressure
 # at 1% and 5% volumetric strain and the strain at 0.8 GPa against HJC,
 # the measures a candidate contact law is screened by (doc/results/
 # gather_crush_references.py gathers several folders into one table).
@@ -62,11 +62,12 @@ pack() {    # pack <data> <size>
     -screen none -log "log_pack_$1" || { echo "references.sh: error: pack.in failed (log_pack_$1)" >&2; exit 1; }
 }
 pack cubef.data 0.07
+tri=(-var data cubef.data -var rate 0.05)    # the triaxial tests' loading (the envelope's below)
 # ---- the screen: compaction and the 50 MPa triaxial test on the 7 cm cube
 val() { grep '^RESULT' "$1" | tail -n 1 | tr ' ' '\n' | sed -n "s/^$2=//p"; }
 if [ $screen = yes ]; then
   run log_screen_compaction compaction.in -var data cubef.data -var out screen_compaction.csv
-  run log_screen_50MPa triaxial.in -var data cubef.data -var pconf 50e6 -var out screen_triaxial_50MPa.csv
+  run log_screen_50MPa triaxial.in "${tri[@]}" -var pconf 50e6 -var strain_max 0.05 -var drop 0 -var out screen_triaxial_50MPa.csv
   richart=$(awk 'BEGIN { printf "%.6g", 23e6 + (4.1 - 1) * 50e6 }')    # q = sigma_1 - sigma_3 of Richart's sigma_1
   {
     echo "q_peak_50MPa,q_over_richart,p_at_1pct_MPa,p_at_5pct_MPa,strain_at_plock,args"
@@ -80,7 +81,6 @@ if [ $screen = yes ]; then
 fi
 pack cube10f.data 0.1
 run log_compaction compaction.in -var data cube10f.data -var out compaction.csv
-tri=(-var data cubef.data -var rate 0.05)
 run log_0MPa uniaxial.in "${tri[@]}" -var image no -var out uniaxial_0MPa.csv
 for p in 10 50 100 200; do
   run log_${p}MPa triaxial.in "${tri[@]}" -var pconf ${p}e6 -var strain_max 0.05 -var drop 0 -var out triaxial_${p}MPa.csv
