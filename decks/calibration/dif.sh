@@ -18,9 +18,9 @@
 # largest |ratio - 1| of each mode. Resumable: a run whose log holds its
 # RESULT is not run again.
 set -euo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
+here=$(cd "$(dirname "$0")" && pwd) name=dif.sh
+source "$here/driver.sh"
 data="" params=$here/concrete_calibrated.params rates="1 10 100 300" fc=23e6 work=dif
-usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; }
 while [ $# -gt 0 ]; do
   case $1 in
     -d) data=$2; shift 2 ;;
@@ -40,9 +40,7 @@ for r in $rates; do
   [[ $r =~ ^[0-9]+([.][0-9]+)?([eE][-+]?[0-9]+)?$ ]] && awk -v r="$r" 'BEGIN { exit !(r > 0) }' ||
     { echo "dif.sh: error: -r: strain rate '$r' must be a positive number [1/s]" >&2; exit 2; }
 done
-tool() { if command -v "$1" > /dev/null; then command -v "$1"; else echo "$here/../../build/$1"; fi; }
-lmp=$(tool lmp)
-[ -x "$lmp" ] || { echo "dif.sh: error: no lmp on the PATH or in the build tree ($lmp)" >&2; exit 2; }
+need_lmp
 params=$(cd "$(dirname "$params")" && pwd)/$(basename "$params")
 [ -z "$data" ] || data=$(cd "$(dirname "$data")" && pwd)/$(basename "$data")
 mkdir -p "$work"

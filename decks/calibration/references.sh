@@ -25,9 +25,9 @@
 # the PATH, else the build tree. About 15 minutes on one core of a 2-core
 # machine (the compaction 5, the four triaxial tests 2 each).
 set -euo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
+here=$(cd "$(dirname "$0")" && pwd) name=references.sh
+source "$here/driver.sh"
 work=references params=$here/concrete_calibrated.params screen=no
-usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; }
 while [ $# -gt 0 ]; do
   case $1 in
     -w) work=$2; shift 2 ;;
@@ -40,8 +40,7 @@ while [ $# -gt 0 ]; do
 done
 [ -f "$params" ] || { echo "references.sh: error: -p $params: no such file" >&2; exit 2; }
 params=$(cd "$(dirname "$params")" && pwd)/$(basename "$params")
-if command -v lmp > /dev/null; then lmp=$(command -v lmp); else lmp=$here/../../build/lmp; fi
-[ -x "$lmp" ] || { echo "references.sh: error: no lmp on the PATH or in the build tree ($lmp)" >&2; exit 2; }
+need_lmp
 ref=$here/../data/compaction_reference_hjc.csv
 [ -f "$ref" ] || { echo "references.sh: error: $ref: no such file" >&2; exit 2; }
 mkdir -p "$work" && cd "$work"

@@ -15,9 +15,9 @@
 # current folder; the fit from two calibres to two thirds of the target's
 # depth. lmp and dem-resistance: from the PATH, else the build tree.
 set -euo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
+here=$(cd "$(dirname "$0")" && pwd) name=resistance.sh
+source "$here/driver.sh"
 target=concrete velocities="" np=2 work=""
-usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; }
 while [ $# -gt 0 ]; do
   case $1 in
     -t) target=$2; shift 2 ;;
@@ -47,14 +47,10 @@ for v in $velocities; do
   [[ $v =~ ^[0-9]+([.][0-9]+)?$ ]] && awk -v v="$v" 'BEGIN { exit !(v > 0) }' ||
     { echo "resistance.sh: error: -v: velocity '$v' must be a positive number" >&2; exit 2; }
 done
-tool() {    # the installed tool, else the build tree's
-  if command -v "$1" > /dev/null; then command -v "$1"; else echo "$here/../../build/$1"; fi
-}
-lmp=$(tool lmp) fit=$(tool dem-resistance)
-[ -x "$lmp" ] || { echo "resistance.sh: error: no lmp on the PATH or in the build tree ($lmp)" >&2; exit 2; }
+need_lmp
+fit=$(tool dem-resistance)
 work=${work:-resistance_$target}
 mkdir -p "$work/packs"
-export OMPI_ALLOW_RUN_AS_ROOT=${OMPI_ALLOW_RUN_AS_ROOT:-1} OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}
 run=("$lmp"); [ "$np" -gt 1 ] && run=(mpirun -np "$np" "$lmp")
 dirs=()
 for v in $velocities; do
