@@ -6,8 +6,8 @@
      crushing   delta_p grows so that Fn <= F_y = F_c (1 + h delta_p / delta_L) + k p d^2,
                 up to the lock delta_L = lock min(R_i, R_j)   (crush, harden, confine)
      confinement p = (p_i + p_j) / 2, p_i = sum_c a_c Fn_c / (4 pi R_i^3): the mean
-                stress in sphere i from its contacts (Love-Weber particle stress,
-                Christoffersen et al. 1981, J. Appl. Mech. 48, 339) at the last step
+                stress in sphere i from its contacts and bonds (Love-Weber particle
+                stress, Christoffersen et al. 1981, J. Appl. Mech. 48, 339) at the last step
      shear      Fs = -Ks Xs, Xs accumulated in the contact plane
      Coulomb    |Fs| <= mu_p Fn                                         (6)
      damping    -2 beta sqrt(K m_eff) v, normal and tangential

@@ -22,6 +22,7 @@
 #include "fix_dummy.h"
 #include "fix_neigh_history.h"
 #include "force.h"
+#include "math_const.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -37,7 +38,7 @@ using namespace LAMMPS_NS;
 
 PairMohrContact::PairMohrContact(LAMMPS *lmp) :
     PairGranHookeHistory(lmp), model(new MohrContactModel(lmp)), pacc(nullptr),
-    pnext(nullptr), pused_vec(nullptr), nmax_acc(0), summing(false), bond_closes(false)
+    pnext(nullptr), pused_vec(nullptr), nmax_acc(0), inext(-1), iused(-1), summing(false), bond_closes(false)
 {
   // contact history: the shear spring (3) and the plastic overlap delta_p (1);
   // on a transfer to the partner the shear changes sign, delta_p does not
@@ -199,18 +200,23 @@ void PairMohrContact::compute(int eflag, int vflag)
    et al. 1981; tangential forces add nothing to its trace on a sphere;
    compression positive), and p_used[i] the value this step's contacts
    see. The bond style runs after the pair in a step: it adds its bonds
-   to the open sums and closes them (confinement_close). Both are per-atom vectors of a fix property/atom (they migrate with
-   the atoms and are kept in restart files). A step copies p_next into
+   to the open sums and closes them (confinement_close). Both are per-atom
+   vectors of a fix property/atom (they migrate with the atoms and are
+   kept in restart files), found once by init_style. A step copies p_next into
    p_used first; the setup of a run does not, so that it recomputes the
    forces of the step it starts from with the confinement they had.
 ------------------------------------------------------------------------- */
 
 void PairMohrContact::confinement_fix()
 {
-  const std::string id = confine_fix_id();
-  if (!modify->get_fix_by_id(id))
-    modify->add_fix(fmt::format("{} all property/atom d_{} d_{}_used", id, confine_name(),
-                                              confine_name()));
+  const std::string id = confine_fix_id(), name = confine_name();
+  if (!modify->get_fix_by_id(id)) modify->add_fix(fmt::format("{} all property/atom d_{} d_{}_used", id, name, name));
+  int flag, cols;
+  inext = atom->find_custom(name.c_str(), flag, cols);
+  iused = atom->find_custom((name + "_used").c_str(), flag, cols);
+  if (inext < 0 || iused < 0)
+    error->all(FLERR, "Pair mohr/contact: fix {} does not hold the confinement's per-atom vectors d_{} and d_{}_used",
+               id, name, name);
 }
 
 std::string PairMohrContact::confine_fix_id() const
@@ -233,12 +239,6 @@ std::string PairMohrContact::confine_suffix() const
 
 double *PairMohrContact::confinement_begin()
 {
-  int flag, cols;
-  const int inext = atom->find_custom(confine_name().c_str(), flag, cols);
-  const int iused = atom->find_custom((confine_name() + "_used").c_str(), flag, cols);
-  if (inext < 0 || iused < 0)
-    error->all(FLERR, "Pair mohr/contact: the confinement's per-atom vectors d_{} are missing (fix {} deleted?)",
-               confine_name(), confine_fix_id());
   pnext = atom->dvector[inext];
   pused_vec = atom->dvector[iused];
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
@@ -264,20 +264,16 @@ void PairMohrContact::confinement_close()
   summing = false;
   if (force->newton_pair) comm->reverse_comm(this);
   const double *radius = atom->radius;
-  constexpr double FOUR_PI = 4.0 * 3.14159265358979323846;
   for (int i = 0; i < atom->nlocal; i++) {
     const double r = radius[i];
-    pnext[i] = (r > 0.0) ? pacc[i] / (FOUR_PI * r * r * r) : 0.0;
+    pnext[i] = (r > 0.0) ? pacc[i] / (MathConst::MY_4PI * r * r * r) : 0.0;
   }
 }
 
 // single()'s pair confinement: the mean of p_used of i and j (0 without confine)
 double PairMohrContact::confinement_used(int i, int j) const
 {
-  if (!model->confined()) return 0.0;
-  int flag, cols;
-  const int iused = atom->find_custom((confine_name() + "_used").c_str(), flag, cols);
-  if (iused < 0) return 0.0;
+  if (!model->confined() || iused < 0) return 0.0;
   const double *p = atom->dvector[iused];
   return MAX(0.0, 0.5 * (p[i] + p[j]));
 }
@@ -384,6 +380,7 @@ void PairMohrContact::init_style()
   // one value each way per step: p_used forward, the sums of a Fn reverse
   comm_forward = 1;
   comm_reverse = 1;
+  inext = iused = -1;
   if (model->confined()) confinement_fix();
   // the bond style finds this pair as pair_match("mohr/contact", 1, 0) (one instance)
   bond_closes = model->confined() && force->bond && force->bond_match("bpm/mohr") &&

@@ -62,6 +62,7 @@ class PairMohrContact : public PairGranHookeHistory {
   double *pacc;              // this step's sum of a Fn per sphere, owned and ghost
   double *pnext, *pused_vec;    // the fix's vectors during compute()
   int nmax_acc;
+  int inext, iused;     // atom->dvector indices of d_mohr_confine and d_mohr_confine_used (init_style)
   bool summing;         // this step's sums are open (compute() ran, not yet closed)
   bool bond_closes;     // bond_style bpm/mohr adds its bonds and closes the sums
   void confinement_fix();

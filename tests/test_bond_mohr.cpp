@@ -619,6 +619,16 @@ TEST_F(BondMohrTest, ConfinementRaisesCrushingStrength)
   EXPECT_NEAR(fx(1), -sigma * D * D, 1e-9 * sigma * D * D);
 }
 
+// a fix of the confinement's ID that holds other vectors is refused by name
+// at the run's init (the pair looks its two vectors up once there)
+TEST_F(BondMohrTest, ConfinementFixOfOtherVectorsIsRefused)
+{
+  two_unbonded("crush 50 0.5 confine 1");
+  command("fix MOHR_CONFINE all property/atom d_other");
+  TEST_FAILURE("fix MOHR_CONFINE does not hold the confinement's per-atom vectors d_mohr_confine",
+               command("run 0 post no"));
+}
+
 // the confinement counts bonds too: two bonded spheres (bpm/mohr, micro
 // Kn) pushed together by c carry Fn = Kn c through the bond alone (the
 // bonded pair is no contact), and each sphere's particle stress is
