@@ -45,6 +45,32 @@ for np in 1 2; do
   done < "$ref"
 done
 
+# the ranks' shares (target.in decomp): line, the default, cuts the target
+# only along planes through the shot line (one rank along z) and never
+# moves the cuts, so a second 2-rank run repeats the first to the digit;
+# decomp z cuts across the line (two ranks along z) and balances the cuts
+# after the ranks' times (fix balance), its DOP within 5% of the reference
+grid() { grep -E 'MPI processor grid' "$1" | tail -n 1 | sed 's/^ *//'; }
+grid np2/log.lammps | grep -qE '^[0-9]+ by [0-9]+ by 1 MPI' && ! grep -q '^fix *bal ' np2/log.lammps &&
+  echo "decomp line: $(grid np2/log.lammps), no fix balance" ||
+  { echo "FAIL: decomp line did not give a grid of one rank along z without fix balance"; status=1; }
+for tag in np2again np2z; do
+  mkdir -p $tag
+  extra=(); [ $tag = np2z ] && extra=(-var decomp z)
+  (cd $tag && mpirun -np 2 "$lmp" -in "$decks/runway/runway.in" "${extra[@]}" "${tiny[@]}" -screen none -log log.lammps) ||
+    { echo "FAIL: the deck failed on 2 ranks ($tag)"; tail -n 5 $tag/log.lammps; status=1; }
+done
+r_line=$(grep '^RESULT runway' np2/log.lammps | tail -n 1)
+r_again=$(grep '^RESULT runway' np2again/log.lammps | tail -n 1)
+if [ -n "$r_line" ] && [ "$r_line" = "$r_again" ]; then echo "decomp line: a second 2-rank run repeats the RESULT line"
+else echo "FAIL: two 2-rank runs with decomp line part: '$r_line' against '$r_again'"; status=1; fi
+if grid np2z/log.lammps | grep -q '^1 by 1 by 2 MPI' && grep -q '^fix *bal all balance 500' np2z/log.lammps; then
+  dz=$(grep '^RESULT runway' np2z/log.lammps | tail -n 1 | tr ' ' '\n' | awk -F= '$1 == "dop_m" {print $2}')
+  dr=$(awk '$1 == "dop_m" {print $2}' "$ref")
+  awk -v g="$dz" -v r="$dr" 'BEGIN { d = (g - r) / r; if (d < 0) d = -d;
+      printf "decomp z: 1 by 1 by 2 grid, fix balance; dop_m = %s, reference %s (rel. diff %.4f, limit 0.05)\n", g, r, d; exit (d > 0.05) }' || status=1
+else echo "FAIL: decomp z did not give 1 by 1 by 2 ranks with fix balance"; status=1; fi
+
 # -var s_crush 0: elastic sand contacts (no grain crushing), the reference's
 # nocrush_ keys; -var c_tau 0: rate-independent concrete bonds (without
 # concrete_calibrated.params' c_shot_tau), its rateoff_ keys; the same
@@ -170,6 +196,7 @@ expect_error "gravity = -9.8 m/s\^2 must not be negative" -var gravity -9.8
 expect_error "nsettle = 0 with gravity = 9.80665 m/s\^2" -var nsettle 0
 expect_error "sand parameters /nonexistent.params: no such file" -var sand /nonexistent.params
 expect_error "unlock = maybe: use yes or no" -var unlock maybe
+expect_error "decomp = diagonal must be auto, line or z" -var decomp diagonal
 # a slab thicker than the target the packing holds
 expect_error "is [0-9.]+ m deep, not hc \+ hs = 0.7 m" -var hc 0.3 -var pack "$work/packs/runway_w0.25_hc0.06_hs0.4_d0.02-0.03_rel.data"
 # the parameters file's c_muc reaches pair_coeff mohr/contact's friction keyword
