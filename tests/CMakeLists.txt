@@ -25,6 +25,8 @@ target_include_directories(test_bond_failure PRIVATE ${CMAKE_SOURCE_DIR}/pair_st
 runwaydem_unit_test(post_numerics runwaydem_post)
 runwaydem_unit_test(tool_errors runwaydem_post)
 runwaydem_unit_test(lammps_io runwaydem_post)
+# the shot record: RESULT lines read into named fields with units
+runwaydem_unit_test(record runwaydem_post)
 runwaydem_unit_test(section runwaydem_post)
 # dem-section on the hand-made run folder: the PNG written, then refused without --force
 add_test(NAME dem_section_cli COMMAND sh -c "d=$(mktemp -d) && cp \"$1\"/* \"$d\"/ && \"$0\" \"$d\" --quiet && test -s \"$d/section.png\" && echo wrote; \"$0\" \"$d\" --quiet; echo exit=$?; rm -rf \"$d\""

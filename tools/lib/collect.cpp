@@ -3,6 +3,7 @@
 #include "analytic.h"
 #include "lammps_io.h"
 #include "plot.h"
+#include "record.h"
 
 #include <algorithm>
 #include <map>
@@ -16,18 +17,25 @@
 namespace runwaydem::post {
 
 namespace {
-const std::vector<std::string> NUMERIC = {"mass_kg",         "striking_velocity_m_s", "slab_thickness_m",
-                                          "dop_m",           "residual_velocity_m_s", "peak_deceleration_G",
-                                          "broken_tension",  "broken_shear",          "com_depth_m",
-                                          "perforated",      "bottomed",              "ndrc_dop_m",
-                                          "forrestal_dop_m", "young_dop_m"};
+// the data set's record fields (record.h's shot schema, by name), then the
+// analytic band
+const std::vector<std::string> RECORD = {"mass",          "striking_velocity", "slab_thickness",     "dop",
+                                         "residual_velocity", "peak_deceleration", "broken_tension",
+                                         "broken_shear",  "com_depth",         "perforated",         "bottomed"};
+const std::vector<std::string> ANALYTIC = {"ndrc_dop_m", "forrestal_dop_m", "young_dop_m"};
+
+size_t record_index(const std::string &name)
+{
+  return static_cast<size_t>(std::find(RECORD.begin(), RECORD.end(), name) - RECORD.begin());
+}
 }    // namespace
 
 const std::vector<std::string> &dataset_columns()
 {
   static const std::vector<std::string> cols = [] {
     std::vector<std::string> c = {"run"};
-    c.insert(c.end(), NUMERIC.begin(), NUMERIC.end());
+    for (const auto &name : RECORD) c.push_back(shot_field(name).key());
+    c.insert(c.end(), ANALYTIC.begin(), ANALYTIC.end());
     c.push_back("crater");
     return c;
   }();
@@ -40,29 +48,13 @@ RunRow collect_run(const std::string &dir, const CollectOptions &opt)
   row.dir = dir;
   const std::string logpath = dir + "/" + opt.log;
   if (!file_exists(logpath)) throw InputError(dir + ": no " + opt.log + " (not a run folder?)");
-  const LogFile log = read_log(logpath);
-  if (log.results.empty())
-    throw InputError(logpath + ": no RESULT line (the run did not finish or the deck prints none)");
-  const auto &kv = log.results.back();
-  auto get = [&](const std::string &key, bool required) {
-    const auto it = kv.find(key);
-    if (it == kv.end()) {
-      if (required) throw InputError(logpath + ": RESULT line has no " + key);
-      return std::nan("");
-    }
-    char *end = nullptr;
-    const double v = std::strtod(it->second.c_str(), &end);
-    if (it->second.empty() || *end != '\0')
-      throw InputError(logpath + ": RESULT " + key + "=" + it->second + " is not a number");
-    return v;
-  };
+  const ShotRecord rec = ShotRecord::from_log(logpath);
   std::vector<double> v;
-  for (const auto &k : {"mass_kg", "striking_velocity_m_s", "slab_thickness_m", "dop_m"}) v.push_back(get(k, true));
-  v.push_back(get("residual_velocity_m_s", false));
+  for (const auto &name : RECORD) v.push_back(rec.value(name));
 
   // peak deceleration from the RESULT line (every step), else the maximum of
   // the time series (sampled)
-  double peak = get("peak_deceleration_G", false);
+  double &peak = v[record_index("peak_deceleration")];
   const std::string decpath = dir + "/" + opt.deceleration;
   if (std::isnan(peak) && file_exists(decpath)) {
     const Table t = read_time_series(decpath);
@@ -70,9 +62,9 @@ RunRow collect_run(const std::string &dir, const CollectOptions &opt)
     for (double g : t.values_any(opt.decel_column)) mx = std::max(mx, g);
     peak = mx;
   }
-  v.push_back(peak);
 
-  double nt = get("broken_tension", false), ns = get("broken_shear", false);
+  // broken bonds by mode from the RESULT line, else counted in the dump
+  double &nt = v[record_index("broken_tension")], &ns = v[record_index("broken_shear")];
   const std::string brpath = dir + "/" + opt.broken;
   if ((std::isnan(nt) || std::isnan(ns)) && file_exists(brpath)) {
     nt = ns = 0.0;
@@ -81,19 +73,13 @@ RunRow collect_run(const std::string &dir, const CollectOptions &opt)
       for (const auto &r : fr.rows) (r[c] == 1.0 ? nt : ns) += 1.0;
     }
   }
-  v.push_back(nt);
-  v.push_back(ns);
-  for (const auto &k : {"com_depth_m", "perforated", "bottomed"}) v.push_back(get(k, false));
   // the outside sanity band for this mass and velocity (semi-infinite concrete)
   const double m = v[0], vs = v[1];
   v.push_back(ndrc_dop(m, opt.caliber, opt.fc, vs));
   v.push_back(forrestal_dop(m, opt.caliber, opt.crh, opt.rho, opt.fc, vs));
   v.push_back(young_dop(m, opt.caliber, opt.crh, young_s_concrete(opt.fc, opt.caliber, 20 * opt.caliber, 6 * opt.caliber), vs));
   row.values = v;
-  const auto it = kv.find("crater");
-  row.crater = it == kv.end() ? "unknown" : it->second;
-  if (row.crater != "open" && row.crater != "bulge" && row.crater != "hidden" && row.crater != "unknown")
-    throw InputError(logpath + ": RESULT crater=" + row.crater + " is not open, bulge or hidden");
+  row.crater = rec.has("crater") ? rec.text("crater") : "unknown";
   return row;
 }
 
