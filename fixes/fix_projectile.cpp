@@ -24,6 +24,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "input.h"
 #include "math_const.h"
 #include "math_extra.h"
 #include "modify.h"
@@ -33,6 +34,7 @@
 #include "fix_respa_setup.h"
 #include "timer.h"
 #include "update.h"
+#include "variable.h"
 
 #include <cmath>
 #include <cstring>
@@ -43,7 +45,7 @@ using namespace FixConst;
 using MathConst::MY_PI;
 
 static constexpr double G0 = 9.80665;    // standard gravity [m/s^2]
-static constexpr int NVECTOR = 19;
+static constexpr int NVECTOR = runwaydem::NOUTPUT;
 static constexpr int NRESTART = 25;    // a count, then the state (with the contact force and torque)
 
 /* ---------------------------------------------------------------------- */
@@ -76,6 +78,24 @@ FixProjectile::FixProjectile(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "Illegal fix projectile command: {}", e.what());
   }
   apply_spec(spec, body);
+  if (!spec.variables.empty()) define_variables(spec.variables);
+}
+
+/* ----------------------------------------------------------------------
+   variables PREFIX: the outputs by name, PREFIX_<name> = f_ID[k] (equal
+   style, so they read the fix's current value whenever they are
+   evaluated), so that an input says what it reads (v_shot_tip_depth, not
+   f_shot[5]); the names: runwaydem::projectile_output_names()
+------------------------------------------------------------------------- */
+
+void FixProjectile::define_variables(const std::string &prefix)
+{
+  const auto &names = runwaydem::projectile_output_names();
+  for (int k = 0; k < NVECTOR; k++)
+    input->variable->set(fmt::format("{}_{} equal f_{}[{}]", prefix, names[k], id, k + 1));
+  if (comm->me == 0)
+    utils::logmesg(lmp, "Fix projectile {}: outputs as variables {}_{} ... {}_{}\n", id, prefix, names.front(), prefix,
+                   names.back());
 }
 
 /* ----------------------------------------------------------------------
@@ -559,35 +579,36 @@ double FixProjectile::compute_scalar()
 
 double FixProjectile::compute_vector(int n)
 {
+  using namespace runwaydem;
   double p[3];
   switch (n) {
-    case 0: return update->atime + (update->ntimestep - update->atimestep) * update->dt;
-    case 1: case 2: case 3: point(TIP, p); return p[n - 1];
-    case 4: point(TIP, p); return depth_of(p);
-    case 5: return MathExtra::dot3(vcm, axis0);
-    case 6: {
+    case OUT_TIME: return update->atime + (update->ntimestep - update->atimestep) * update->dt;
+    case OUT_TIP_X: case OUT_TIP_Y: case OUT_TIP_Z: point(TIP, p); return p[n - OUT_TIP_X];
+    case OUT_TIP_DEPTH: point(TIP, p); return depth_of(p);
+    case OUT_VELOCITY: return MathExtra::dot3(vcm, axis0);
+    case OUT_ACCEL: {
       double a = MathExtra::dot3(fcontact, axis0) / mass;
       if (gravity_flag) a += MathExtra::dot3(gvec, axis0);
       return a;
     }
-    case 7: return faxial / mass / G0;
-    case 8: return faxial;
-    case 9: return maxdepth;
-    case 10: return vresidual;
-    case 11: return crossed;
-    case 12: point(COM, p); return depth_of(p);
-    case 13: point(TAIL, p); return depth_of(p);
-    case 14: return sqrt(MathExtra::dot3(vcm, vcm));
-    case 15: return ncontact;
-    case 16: {
+    case OUT_DECEL_G: return faxial / mass / G0;
+    case OUT_FORCE: return faxial;
+    case OUT_DOP: return maxdepth;
+    case OUT_VRES: return vresidual;
+    case OUT_PERFORATED: return crossed;
+    case OUT_COM_DEPTH: point(COM, p); return depth_of(p);
+    case OUT_TAIL_DEPTH: point(TAIL, p); return depth_of(p);
+    case OUT_SPEED: return sqrt(MathExtra::dot3(vcm, vcm));
+    case OUT_CONTACTS: return ncontact;
+    case OUT_YAW_DEG: {
       const double sp = sqrt(MathExtra::dot3(vcm, vcm));
       if (sp == 0.0) return 0.0;
       double c = MathExtra::dot3(vcm, axis) / sp;
       c = MAX(-1.0, MIN(1.0, c));
       return acos(c) * 180.0 / MY_PI;
     }
-    case 17: return maxdecel;
-    case 18: return mass;
+    case OUT_PEAK_G: return maxdecel;
+    case OUT_MASS: return mass;
   }
   return 0.0;
 }

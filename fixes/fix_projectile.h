@@ -100,6 +100,7 @@ class FixProjectile : public Fix {
   double depth_of(const double *p) const;
   void contact_forces();
   void apply_spec(const runwaydem::ProjectileSpec &, const runwaydem::ProjectileBody &);
+  void define_variables(const std::string &prefix);
 };
 
 }    // namespace LAMMPS_NS

@@ -1,5 +1,6 @@
 #include "projectile_spec.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +9,15 @@
 #include <map>
 
 namespace runwaydem {
+
+const std::vector<std::string> &projectile_output_names()
+{
+  static const std::vector<std::string> names = {
+      "time",  "tip_x",    "tip_y",      "tip_z",      "tip_depth", "velocity", "accel",
+      "decel_g", "force",  "dop",        "vres",       "perforated", "com_depth", "tail_depth",
+      "speed", "contacts", "yaw_deg",    "peak_g",     "mass"};
+  return names;
+}
 
 std::string format_number(double value)
 {
@@ -169,6 +179,16 @@ void parse_symmetry(Reader &in, ProjectileSpec &s)
     fail("symmetry '" + how + "' must be none, half or quarter");
 }
 
+// variables PREFIX: a LAMMPS variable name's letters, digits and underscores
+void parse_variables(Reader &in, ProjectileSpec &s)
+{
+  in.need("variables", 1);
+  s.variables = in.next();
+  for (const char c : s.variables)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
+      fail("variables prefix '" + s.variables + "' may hold only letters, digits and underscores");
+}
+
 // a keyword with one number that must be > 0 (or >= 0 with zero_ok)
 double positive(Reader &in, const std::string &kw, const std::string &what, bool zero_ok = false)
 {
@@ -218,6 +238,7 @@ const std::map<std::string, Handler> &handlers()
       {"vslip", [](Reader &in, S &s) { s.vslip = positive(in, "vslip", "vslip"); }},
       {"gravity", [](Reader &in, S &s) { in.need("gravity", 3); in.vector3(s.gvec); s.gravity = true; }},
       {"surface", [](Reader &in, S &s) { in.need("surface", 3); in.vector3(s.surface); s.surface_set = true; }},
+      {"variables", parse_variables},
   };
   return h;
 }

@@ -53,7 +53,19 @@ struct ProjectileSpec {
   int plane_ref = TIP;
   bool stop_rest = false, stop_rebound = false, stop_depth = false;
   double stop_vmin = 0.0, stop_depth_value = 0.0;
+  // variables PREFIX: equal-style variables PREFIX_<output name> (empty: none)
+  std::string variables;
 };
+
+// the fix's global vector, in order: output k is f_ID[k+1], and with
+// `variables PREFIX` the variable PREFIX_<name> (doc/fix_projectile.md, Output)
+enum ProjectileOutput {
+  OUT_TIME, OUT_TIP_X, OUT_TIP_Y, OUT_TIP_Z, OUT_TIP_DEPTH, OUT_VELOCITY, OUT_ACCEL, OUT_DECEL_G,
+  OUT_FORCE, OUT_DOP, OUT_VRES, OUT_PERFORATED, OUT_COM_DEPTH, OUT_TAIL_DEPTH, OUT_SPEED, OUT_CONTACTS,
+  OUT_YAW_DEG, OUT_PEAK_G, OUT_MASS, NOUTPUT
+};
+// the name of each output (time, tip_x, ..., mass)
+const std::vector<std::string> &projectile_output_names();
 
 // the keyword/value list after `fix ID group projectile`; throws SpecError
 // on an unknown keyword, a missing or bad value

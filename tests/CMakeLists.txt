@@ -214,7 +214,7 @@ add_test(NAME dem_collect_decel_csv COMMAND sh -c "\"$0\" --quiet --force --dece
 set_tests_properties(dem_collect_decel_csv PROPERTIES PASS_REGULAR_EXPRESSION
   "^run,time_ms,deceleration_G\n[^\n]*run_a,0,60.25\n[^\n]*run_a,0.003,1206.916667\n[^\n]*run_a,0.006,2140.25\n[^\n]*run_a,0.009,3150.125\n$")
 # run_named: run_a with the decks' column names (v_shot_decel_g, ...:
-# decks/common/shot_outputs.in) in its history and log: the same row and curve
+# fix projectile ... variables shot) in its history and log: the same row and curve
 add_test(NAME dem_collect_named COMMAND sh -c "\"$0\" --quiet --force --decel-smooth 0.007 --decel-csv \"$2/decel_named.csv\" -o \"$2/rows_named.csv\" \"$1\" && cat \"$2/rows_named.csv\" \"$2/decel_named.csv\""
   ${_dc} ${_runs}/run_named ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(dem_collect_named PROPERTIES PASS_REGULAR_EXPRESSION
@@ -305,7 +305,7 @@ add_test(NAME dem_vdepth COMMAND ${_dv} --depths 0,0.2,0.35,0.5 --name row ${CMA
 set_tests_properties(dem_vdepth PROPERTIES PASS_REGULAR_EXPRESSION
   "^run,dop_m,v_at_0,v_at_0.2,v_at_0.35,v_at_0.5\nrow,0.36,200.00,160.00,100.00,\n$")
 # the same history with the decks' column names (v_shot_tip_depth,
-# v_shot_velocity: decks/common/shot_outputs.in) gives the same row; an
+# v_shot_velocity: fix projectile ... variables shot) gives the same row; an
 # explicit --depth-column of one name reads only it
 add_test(NAME dem_vdepth_named COMMAND sh -c "\"$0\" --depths 0,0.2,0.35,0.5 --name row \"$1\"; \"$0\" --depths 0.2 --depth-column 'f_shot[5]' \"$1\" 2>&1; echo rc=$?"
   ${_dv} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/vdepth_decel_named.txt)

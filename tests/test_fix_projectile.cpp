@@ -4,6 +4,9 @@
 #include "lammps_fixture.h"
 
 #include "../pair_styles/mohr_contact_model.h"
+#include "../src/projectile_spec.h"
+
+#include "variable.h"
 
 #include <algorithm>
 #include <cmath>
@@ -209,6 +212,29 @@ TEST_F(FixProjectileTest, DriveHoldsTheVelocityAndMeasuresTheForce)
   TEST_FAILURE("drive yes needs dof 1", command(base + "vel 10 dof 6 drive yes"));
   TEST_FAILURE("drive yes needs vel > 0 \\(got 0\\)", command(base + "drive yes"));
   TEST_FAILURE("Expected boolean parameter instead of 'sometimes'", command(base + "vel 10 drive sometimes"));
+}
+
+TEST_F(FixProjectileTest, VariablesNameEveryOutput)
+{
+  // variables s: s_<name> is f_p[k] for every output, evaluated when read
+  // (after a run, the state the run ended in)
+  box();
+  commands({"create_atoms 1 single 0.003 0 -0.03", "set atom 1 diameter 0.02", "set atom 1 mass 0.5",
+            "fix nve all nve/sphere",
+            "fix p all projectile nose ogive 2.0 caliber 0.03 length 0.15 mass 1.0 tip 0 0 0 "
+            "dir 0 0 -1 vel 20 kn 1e6 variables s",
+            "timestep 1e-6", "run 1500"});
+  const auto &names = runwaydem::projectile_output_names();
+  for (int k = 0; k < runwaydem::NOUTPUT; k++) {
+    const double v = lmp->input->variable->compute_equal("v_s_" + names[k]);
+    EXPECT_DOUBLE_EQ(v, out(k)) << "v_s_" << names[k] << " against f_p[" << k + 1 << "]";
+  }
+  EXPECT_DOUBLE_EQ(lmp->input->variable->compute_equal("v_s_mass"), 1.0);
+  EXPECT_GT(lmp->input->variable->compute_equal("v_s_peak_g"), 0.0) << "the sphere was hit";
+  // a second fix's prefix reads that fix
+  command("fix p2 all projectile nose flat caliber 0.03 length 0.15 mass 2.0 tip 0 0 0.2 variables t");
+  EXPECT_DOUBLE_EQ(lmp->input->variable->compute_equal("v_t_mass"), 2.0);
+  EXPECT_DOUBLE_EQ(lmp->input->variable->compute_equal("v_s_mass"), 1.0);
 }
 
 TEST_F(FixProjectileTest, BadKeywords)

@@ -88,7 +88,7 @@ TEST(LammpsIO, ColumnAliases)
 }
 
 // the shot history's columns (lammps_io.h's shot_history): the decks' names
-// (decks/common/shot_outputs.in) and the fix's numbers of older histories
+// (fix projectile ... variables shot) and the fix's numbers of older histories
 // give the same values
 TEST(LammpsIO, ShotHistoryBothNamings)
 {

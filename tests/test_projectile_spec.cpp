@@ -113,6 +113,9 @@ TEST(ProjectileSpec, RefusalsNameTheBadValue)
   EXPECT_EQ(refusal(BASE + "mass 13 damp 1.5"), "damping ratio 1.5 must be in [0, 1)");
   EXPECT_EQ(refusal(BASE + "mass 13 dof 3"), "dof 3 must be 1 or 6");
   EXPECT_EQ(refusal(BASE + "mass 13 symmetry third"), "symmetry 'third' must be none, half or quarter");
+  EXPECT_EQ(refusal(BASE + "mass 13 variables shot-1"),
+            "variables prefix 'shot-1' may hold only letters, digits and underscores");
+  EXPECT_EQ(refusal(BASE + "mass 13 variables"), "keyword variables needs 1 value(s)");
   EXPECT_EQ(refusal(BASE + "mass 13 plane 0.3 middle"), "plane reference 'middle' must be tip, com or tail");
   EXPECT_EQ(refusal(BASE + "mass 13 stop never"), "stop 'never' must be rest, rebound or depth");
   EXPECT_EQ(refusal(BASE + "mass 13 stop rest 0"), "stop rest speed 0 must be > 0");
@@ -152,4 +155,23 @@ TEST(ProjectileSpec, NumbersAsFmtWritesThem)
   EXPECT_EQ(runwaydem::format_number(1e16), "1e+16");
   EXPECT_EQ(runwaydem::format_number(0.0), "0");
   EXPECT_EQ(runwaydem::format_number(123456.789), "123456.789");
+}
+
+TEST(ProjectileSpec, OutputNamesOneForEachOutput)
+{
+  // variables PREFIX: one name per output, in the fix's order, none repeated
+  const auto &names = runwaydem::projectile_output_names();
+  ASSERT_EQ(names.size(), static_cast<size_t>(runwaydem::NOUTPUT));
+  EXPECT_EQ(names[runwaydem::OUT_TIME], "time");
+  EXPECT_EQ(names[runwaydem::OUT_TIP_DEPTH], "tip_depth");
+  EXPECT_EQ(names[runwaydem::OUT_DECEL_G], "decel_g");
+  EXPECT_EQ(names[runwaydem::OUT_PEAK_G], "peak_g");
+  EXPECT_EQ(names[runwaydem::OUT_MASS], "mass");
+  for (size_t a = 0; a < names.size(); a++)
+    for (size_t b = a + 1; b < names.size(); b++) EXPECT_NE(names[a], names[b]);
+  std::vector<std::string> args;
+  for (const char *w : {"nose", "flat", "caliber", "0.076", "length", "0.48", "tip", "0", "0", "0", "mass", "1",
+                        "variables", "shot_2"})
+    args.emplace_back(w);
+  EXPECT_EQ(runwaydem::parse_projectile(args).variables, "shot_2");
 }

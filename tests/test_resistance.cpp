@@ -94,7 +94,7 @@ TEST(Resistance, ReadsARunFolder)
   EXPECT_DOUBLE_EQ(o.mass, 13.0);
 }
 
-// the history's columns by the decks' names (decks/common/shot_outputs.in)
+// the history's columns by the decks' names (fix projectile ... variables shot)
 // as by the fix's numbers the fixtures carry: the same run either way
 TEST(Resistance, ReadsBothColumnNamings)
 {

@@ -114,7 +114,7 @@ TEST(Section, TipDepthFromTheHistory)
   EXPECT_DOUBLE_EQ(tip_depth_at(h, 15, "h"), 0.002);
   EXPECT_DOUBLE_EQ(tip_depth_at(h, 500, "h"), 0.004);
   EXPECT_DOUBLE_EQ(time_at(h, 15, "h"), 1e-6);
-  // the decks' names (decks/common/shot_outputs.in), the columns found by
+  // the decks' names (fix projectile ... variables shot), the columns found by
   // name: the same values, in another order too
   Table n = h;
   n.header = {"TimeStep", "v_shot_time", "v_shot_tip_depth"};
