@@ -37,7 +37,7 @@ Table read_time_series(const std::string &path);
 
 // The columns of a shot's history (deceleration.txt, decks/common/shot.in's
 // fix ave/time of fix projectile's outputs), as Table::column_any takes
-// them: the name the decks write (decks/common/shot_outputs.in's variables),
+// them: the name the decks write (fix projectile's variables shot),
 // then the fix's output by number that older histories carry (doc/data,
 // tests/fixtures: "# TimeStep f_shot[1] f_shot[5] f_shot[6] f_shot[8]").
 // The tools' --*-column defaults.
