@@ -3,6 +3,7 @@
 // root finder and the GA on the critical velocity, model round trip, metrics.
 #include "critical.h"
 #include "surrogate.h"
+#include "surrogate_study.h"
 #include "table.h"
 
 #include <gtest/gtest.h>
@@ -150,4 +151,61 @@ TEST(Critical, RootByHandAndTheSideOfAMissedRange)
   EXPECT_FALSE(r.bracketed);
   EXPECT_EQ(r.outside, 1);
   EXPECT_NEAR(r.v_ga, 240.0, 0.5);
+}
+
+// the studies of dem-surrogate (surrogate_study.h) as data: the split
+// report's rows and metrics, the seed study's seeds, the critical table of
+// an ensemble with its members' spread, the ballistic groups
+TEST(SurrogateStudy, SplitSeedsCriticalAndGroups)
+{
+  const Dataset d = load_dataset(std::string(RUNWAYDEM_DATA_DIR) + "/runway_dop.csv",
+                                 {"mass_kg", "slab_thickness_m", "striking_velocity_m_s"}, "dop_m");
+  ASSERT_EQ(d.X.size(), 42u);
+  TrainOptions o;
+  o.ensemble = 3;
+  o.ga.generations = 30;
+  const SplitReport r = train_split(d, 0.8, o, nullptr);
+  EXPECT_EQ(r.split.train.size() + r.split.test.size(), d.X.size());
+  EXPECT_EQ(r.training.n, static_cast<int>(r.split.train.size()));
+  EXPECT_EQ(r.testing.n, static_cast<int>(r.split.test.size()));
+  EXPECT_GT(r.training.r2, 0.8);
+  // every row's prediction is the model's
+  for (size_t k = 0; k < d.X.size(); k += 7) EXPECT_DOUBLE_EQ(r.predicted[k], r.model.predict(d.X[k]));
+  const std::string csv = split_csv(d, r);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "row,set,mass_kg,slab_thickness_m,striking_velocity_m_s,dop_m,predicted,spread");
+  EXPECT_EQ(split_json(r, 0.8)["split"]["test_rows"].size(), r.split.test.size());
+
+  // two seeds: the first is the split report's
+  const auto seeds = seed_study(d, o, 2, 0.8, nullptr);
+  ASSERT_EQ(seeds.size(), 2u);
+  EXPECT_EQ(seeds[0].seed, o.seed);
+  EXPECT_EQ(seeds[1].seed, o.seed + 1);
+  EXPECT_DOUBLE_EQ(seeds[0].testing.rmse, r.testing.rmse);
+
+  // the critical velocity of 13 kg on 30 cm within the searched range, the
+  // three members each bracketing their own, their mean near the ensemble's
+  CriticalOptions co;
+  co.criterion = Criterion::Com;
+  co.s_com = 0.2676;
+  co.length = 0.48;
+  const ModelRoles roles{0, 1, 2};
+  const CriticalCase c = critical_case(r.model, roles, 13.0, 0.3, co, 0.076, 23e6);
+  ASSERT_TRUE(c.result.bracketed);
+  EXPECT_NEAR(model_dop(r.model, roles, 13.0, 0.3, c.result.v_root), c.result.target_depth, 1e-3);
+  EXPECT_EQ(c.member_v.size(), 3u);
+  EXPECT_NEAR(c.member_mean, c.result.v_root, 3.0 * c.member_sd + 1.0);
+  const std::string ccsv = critical_csv({c}, "com");
+  EXPECT_NE(ccsv.find("\n13,0.3,com,"), std::string::npos);
+  EXPECT_NE(ccsv.find(",in\n"), std::string::npos);
+
+  // groups by mass: the residual velocity nan (no crossing) counts as 0
+  Table t;
+  t.header = {"mass_kg", "striking_velocity_m_s", "residual_velocity_m_s"};
+  t.rows = {{13, 200, std::nan("")}, {9, 250, 40}, {13, 260, 80}};
+  const auto groups = ballistic_groups(t, "striking_velocity_m_s", "residual_velocity_m_s", {"mass_kg"});
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[0].name, "mass_kg 9");
+  EXPECT_EQ(groups[1].name, "mass_kg 13");
+  EXPECT_EQ(groups[1].vr, (std::vector<double>{0.0, 80.0}));
+  EXPECT_EQ(ballistic_groups(t, "striking_velocity_m_s", "residual_velocity_m_s", {}).at(0).name, "");
 }

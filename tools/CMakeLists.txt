@@ -4,7 +4,7 @@ find_package(ZLIB REQUIRED)
 
 # post-processing library: tables, collector, network, LM, GA, surrogate, critical velocity
 add_library(runwaydem_post STATIC
-  lib/table.cpp lib/mlp.cpp lib/ga.cpp lib/surrogate.cpp lib/critical.cpp lib/plot.cpp lib/lammps_io.cpp lib/collect.cpp lib/record.cpp lib/analytic.cpp lib/ballistic.cpp lib/stress_strain.cpp lib/calibrate.cpp lib/vdepth.cpp lib/damage.cpp lib/section.cpp lib/resistance.cpp)
+  lib/table.cpp lib/mlp.cpp lib/ga.cpp lib/surrogate.cpp lib/surrogate_study.cpp lib/critical.cpp lib/plot.cpp lib/lammps_io.cpp lib/collect.cpp lib/record.cpp lib/analytic.cpp lib/ballistic.cpp lib/stress_strain.cpp lib/calibrate.cpp lib/vdepth.cpp lib/damage.cpp lib/section.cpp lib/resistance.cpp)
 target_include_directories(runwaydem_post PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
 target_link_libraries(runwaydem_post PUBLIC runwaydem_core Eigen3::Eigen nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(runwaydem_post PRIVATE -Wall -Wextra)

@@ -1,6 +1,8 @@
 // dem-surrogate: the GA-initialised 3-5-1 neural-network surrogate of DOP
 // (train / predict / cv / seeds) and the critical striking velocity search
-// (critical).  A thin CLI over tools/lib (doc/dem_surrogate.md).
+// (critical).  A thin CLI over tools/lib (doc/dem_surrogate.md): the
+// studies are tools/lib/surrogate_study.h's, this file parses the command
+// line and prints what they return.
 
 #include "analytic.h"
 #include "ballistic.h"
@@ -8,6 +10,7 @@
 #include "plot.h"
 #include "projectile_geometry.h"
 #include "surrogate.h"
+#include "surrogate_study.h"
 #include "table.h"
 
 #include <CLI/CLI.hpp>
@@ -43,15 +46,6 @@ struct Common {
               velocity_input = TrainOptions().velocity_input;
   std::vector<CLI::Option *> role_options;
 };
-
-std::vector<std::string> split_names(const std::string &s)
-{
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(item);
-  return out;
-}
 
 void add_common(CLI::App *app, Common &c, bool need_data = true)
 {
@@ -94,36 +88,20 @@ TrainOptions options(const Common &c)
   return o;
 }
 
-struct Data {
-  std::vector<std::vector<double>> X;
-  std::vector<double> y;
-  std::vector<std::string> inputs;
-};
-
-Data load(const Common &c)
+// the data set of a command, its role options checked against --inputs
+Dataset load(const Common &c)
 {
-  const Table t = read_csv(c.data);
-  Data d;
-  d.inputs = split_names(c.inputs);
-  if (d.inputs.empty()) throw InputError("--inputs: no column names");
+  const std::vector<std::string> inputs = split_names(c.inputs);
+  if (inputs.empty()) throw InputError("--inputs: no column names");
   // a role given on the command line must be one of the inputs
   const std::string *names[] = {&c.mass_input, &c.slab_input, &c.velocity_input};
   for (int k = 0; k < 3; k++)
-    if (c.role_options[k]->count() > 0 && index_of(d.inputs, *names[k]) < 0)
+    if (c.role_options[k]->count() > 0 && index_of(inputs, *names[k]) < 0)
       throw InputError(c.role_options[k]->get_name() + " " + *names[k] + ": not among --inputs " + c.inputs);
-  std::vector<int> cols;
-  for (const auto &n : d.inputs) cols.push_back(t.numeric_column(n));
-  const int yc = t.numeric_column(c.output);
-  for (const auto &r : t.rows) {
-    std::vector<double> x;
-    for (int k : cols) x.push_back(r[k]);
-    d.X.push_back(x);
-    d.y.push_back(r[yc]);
-  }
-  return d;
+  return load_dataset(c.data, inputs, c.output);
 }
 
-std::function<void(const std::string &)> progress(const Common &c)
+Progress progress(const Common &c)
 {
   if (c.quiet) return nullptr;
   return [](const std::string &s) { std::cerr << "  " << s << "\n"; };
@@ -138,104 +116,27 @@ void print_metrics(const char *name, const Metrics &m)
 int cmd_train(const Common &c, const std::string &model_path, const std::string &pred_csv,
               const std::string &png, double fraction)
 {
-  const Data d = load(c);
-  const Split s = random_split(static_cast<int>(d.X.size()), fraction, c.seed);
-  std::vector<std::vector<double>> Xt;
-  std::vector<double> yt;
-  for (int k : s.train) {
-    Xt.push_back(d.X[k]);
-    yt.push_back(d.y[k]);
-  }
-  if (!c.quiet)
+  const Dataset d = load(c);
+  const TrainOptions opt = options(c);
+  if (!c.quiet) {
+    const Split s = random_split(static_cast<int>(d.X.size()), fraction, c.seed);
     std::cerr << "dem-surrogate: training on " << s.train.size() << " rows, testing on " << s.test.size()
               << " (seed " << c.seed << ")\n";
-  const Model m = train(Xt, yt, d.inputs, c.output, options(c), progress(c));
-
-  std::vector<double> ptr, atr, pte, ate;
-  std::ostringstream csv;
-  csv.precision(10);
-  csv << "row,set";
-  for (const auto &n : d.inputs) csv << "," << n;
-  csv << "," << c.output << ",predicted,spread\n";
-  std::vector<bool> is_test(d.X.size(), false);
-  for (int k : s.test) is_test[k] = true;
-  for (size_t k = 0; k < d.X.size(); k++) {
-    double spread = 0.0;
-    const double p = m.predict(d.X[k], &spread);
-    (is_test[k] ? pte : ptr).push_back(p);
-    (is_test[k] ? ate : atr).push_back(d.y[k]);
-    csv << k << "," << (is_test[k] ? "test" : "train");
-    for (double v : d.X[k]) csv << "," << v;
-    csv << "," << d.y[k] << "," << p << "," << spread << "\n";
   }
-  const Metrics mtr = metrics(ptr, atr), mte = metrics(pte, ate);
-  print_metrics("training", mtr);
-  if (mte.n > 0) print_metrics("testing", mte);
-
-  auto j = m.to_json();
-  j["split"] = {{"seed", c.seed}, {"train_fraction", fraction}, {"train_rows", s.train}, {"test_rows", s.test}};
-  j["metrics"] = {{"training", {{"rmse_m", mtr.rmse}, {"r2", mtr.r2}, {"mae_m", mtr.mae}}},
-                  {"testing", {{"rmse_m", mte.rmse}, {"r2", mte.r2}, {"mae_m", mte.mae}}}};
-  write_text_atomic(model_path, j.dump(2) + "\n", c.force);
+  const SplitReport r = train_split(d, fraction, opt, progress(c));
+  print_metrics("training", r.training);
+  if (r.testing.n > 0) print_metrics("testing", r.testing);
+  write_text_atomic(model_path, split_json(r, fraction).dump(2) + "\n", c.force);
   std::printf("model written to %s\n", model_path.c_str());
-  if (!pred_csv.empty()) write_text_atomic(pred_csv, csv.str(), c.force);
-  if (!png.empty()) {
-    const std::string dat = png + ".dat";
-    write_text_atomic(dat, csv.str(), true);
-    const int yc = 2 + static_cast<int>(d.inputs.size()) + 1;
-    std::ostringstream gp;
-    gp << "set datafile separator ','\nset key top left\nset grid\n"
-       << "set xlabel 'DEM " << c.output << " [m]'\nset ylabel 'surrogate " << c.output << " [m]'\n"
-       << "set title 'GABP surrogate: training R^2 = " << mtr.r2 << ", testing R^2 = " << mte.r2 << "'\n"
-       << "plot x title 'y = x' lc rgb 'gray', '" << dat << "' every ::1 using (strcol(2) eq 'train' ? $" << yc
-       << " : 1/0):" << yc + 1 << " title 'training' pt 7 ps 1.2, '" << dat
-       << "' every ::1 using (strcol(2) eq 'test' ? $" << yc << " : 1/0):" << yc + 1
-       << " title 'testing' pt 5 ps 1.2\n";
-    gnuplot(gp.str(), png);
-  }
+  if (!pred_csv.empty()) write_text_atomic(pred_csv, split_csv(d, r), c.force);
+  if (!png.empty()) plot_parity(d, r, png);
   return 0;
 }
 
-Model load_model(const std::string &path)
-{
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception &e) {
-    throw InputError(path + ": not JSON: " + e.what());
-  }
-  return Model::from_json(j, path);
-}
-
 // ------------------------------------------------------------------ predict
-int cmd_predict(const std::string &model_path, const std::vector<double> &x, const std::string &data,
-                bool force, const std::string &out)
+// one point, with the analytic band beside it where the model has the roles
+void print_point(const Model &m, const std::vector<double> &x)
 {
-  const Model m = load_model(model_path);
-  if (!data.empty()) {
-    const Table t = read_csv(data);
-    std::vector<int> cols;
-    for (const auto &n : m.inputs) cols.push_back(t.numeric_column(n));
-    std::ostringstream os;
-    os.precision(10);
-    for (const auto &n : m.inputs) os << n << ",";
-    os << m.output << "_predicted," << m.output << "_spread\n";
-    for (const auto &r : t.rows) {
-      std::vector<double> xx;
-      for (int k : cols) xx.push_back(r[k]);
-      double sp = 0.0;
-      const double p = m.predict(xx, &sp);
-      for (double v : xx) os << v << ",";
-      os << p << "," << sp << "\n";
-    }
-    if (out.empty())
-      std::cout << os.str();
-    else
-      write_text_atomic(out, os.str(), force);
-    return 0;
-  }
   if (x.size() != m.inputs.size()) {
     std::string names;
     for (const auto &n : m.inputs) names += " " + n;
@@ -247,22 +148,36 @@ int cmd_predict(const std::string &model_path, const std::vector<double> &x, con
   std::printf("%s = %.6g +- %.3g (%zu members)\n", m.output.c_str(), p, sp, m.members.size());
   // outside sanity band (ogive 76 mm CRH 3 into 23 MPa concrete, doc/dem_surrogate.md)
   const int im = m.i_mass, ih = m.i_slab, iv = m.i_vel;    // the model's roles (-1: none)
-  if (im >= 0 && iv >= 0) {
-    const double x_ndrc = ndrc_dop(x[im], 0.076, 23e6, x[iv]);
-    const double s_young = young_s_concrete(23e6, 0.076, 1.8, 6 * 0.076);
-    std::printf("analytic band (semi-infinite concrete): Forrestal DOP %.3f m, modified NDRC DOP %.3f m, Young DOP %.3f m",
-                forrestal_dop(x[im], 0.076, 3.0, 2380.0, 23e6, x[iv]), x_ndrc, young_dop(x[im], 0.076, 3.0, s_young, x[iv]));
-    if (ih >= 0)
-      std::printf(", Degen perforation thickness %.3f m (slab %.3g m)", degen_perforation_thickness(x_ndrc, 0.076), x[ih]);
-    std::printf("\n");
+  if (im < 0 || iv < 0) return;
+  const double x_ndrc = ndrc_dop(x[im], 0.076, 23e6, x[iv]);
+  const double s_young = young_s_concrete(23e6, 0.076, 1.8, 6 * 0.076);
+  std::printf("analytic band (semi-infinite concrete): Forrestal DOP %.3f m, modified NDRC DOP %.3f m, Young DOP %.3f m",
+              forrestal_dop(x[im], 0.076, 3.0, 2380.0, 23e6, x[iv]), x_ndrc, young_dop(x[im], 0.076, 3.0, s_young, x[iv]));
+  if (ih >= 0)
+    std::printf(", Degen perforation thickness %.3f m (slab %.3g m)", degen_perforation_thickness(x_ndrc, 0.076), x[ih]);
+  std::printf("\n");
+}
+
+int cmd_predict(const std::string &model_path, const std::vector<double> &x, const std::string &data,
+                bool force, const std::string &out)
+{
+  const Model m = load_model(model_path);
+  if (data.empty()) {
+    print_point(m, x);
+    return 0;
   }
+  const std::string csv = predict_csv(m, read_csv(data));
+  if (out.empty())
+    std::cout << csv;
+  else
+    write_text_atomic(out, csv, force);
   return 0;
 }
 
 // ------------------------------------------------------------------ cv
 int cmd_cv(const Common &c, int folds, int repeats, const std::string &json_out)
 {
-  const Data d = load(c);
+  const Dataset d = load(c);
   if (!c.quiet)
     std::cerr << "dem-surrogate: " << repeats << " x " << folds << "-fold cross-validation, ensemble of "
               << c.ensemble << "\n";
@@ -290,54 +205,50 @@ int cmd_cv(const Common &c, int folds, int repeats, const std::string &json_out)
 // ------------------------------------------------------------------ seeds
 int cmd_seeds(const Common &c, int nseeds, double fraction, const std::string &csv_out)
 {
-  const Data d = load(c);
-  std::ostringstream os;
-  os << "seed,train_rmse_m,train_r2,test_rmse_m,test_r2,test_perforating_rows\n";
+  const Dataset d = load(c);
+  const std::vector<SeedRow> rows = seed_study(d, options(c), nseeds, fraction, progress(c));
   std::vector<double> tr_rmse, tr_r2, te_rmse, te_r2;
-  for (int s = 0; s < nseeds; s++) {
-    Common cc = c;
-    cc.seed = c.seed + s;
-    const Split sp = random_split(static_cast<int>(d.X.size()), fraction, cc.seed);
-    std::vector<std::vector<double>> Xt;
-    std::vector<double> yt;
-    for (int k : sp.train) {
-      Xt.push_back(d.X[k]);
-      yt.push_back(d.y[k]);
-    }
-    const Model m = train(Xt, yt, d.inputs, c.output, options(cc));
-    std::vector<double> p1, a1, p2, a2;
-    int perf = 0;
-    for (int k : sp.train) p1.push_back(m.predict(d.X[k])), a1.push_back(d.y[k]);
-    for (int k : sp.test) {
-      p2.push_back(m.predict(d.X[k]));
-      a2.push_back(d.y[k]);
-      if (d.y[k] > 1.0) perf++;
-    }
-    const Metrics mt = metrics(p1, a1), me = metrics(p2, a2);
-    tr_rmse.push_back(mt.rmse), tr_r2.push_back(mt.r2), te_rmse.push_back(me.rmse), te_r2.push_back(me.r2);
-    os << cc.seed << "," << mt.rmse << "," << mt.r2 << "," << me.rmse << "," << me.r2 << "," << perf << "\n";
-    if (!c.quiet)
-      std::cerr << "  seed " << cc.seed << ": train R^2 " << mt.r2 << ", test R^2 " << me.r2 << " (" << perf
-                << " perforating test rows)\n";
-  }
+  for (const auto &r : rows)
+    tr_rmse.push_back(r.training.rmse), tr_r2.push_back(r.training.r2), te_rmse.push_back(r.testing.rmse),
+        te_r2.push_back(r.testing.r2);
   auto med = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
   };
-  auto range = [](const std::vector<double> &v) {
-    return std::make_pair(*std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()));
+  auto line = [&](const char *what, const std::vector<double> &rmse, const std::vector<double> &r2) {
+    const auto [rlo, rhi] = std::minmax_element(rmse.begin(), rmse.end());
+    const auto [qlo, qhi] = std::minmax_element(r2.begin(), r2.end());
+    std::printf("  %s RMSE %.4f [%.4f, %.4f] m, R^2 %.4f [%.4f, %.4f]\n", what, med(rmse), *rlo, *rhi, med(r2), *qlo,
+                *qhi);
   };
   std::printf("over %d seeds (median [min, max]):\n", nseeds);
-  std::printf("  training RMSE %.4f [%.4f, %.4f] m, R^2 %.4f [%.4f, %.4f]\n", med(tr_rmse), range(tr_rmse).first,
-              range(tr_rmse).second, med(tr_r2), range(tr_r2).first, range(tr_r2).second);
-  std::printf("  testing  RMSE %.4f [%.4f, %.4f] m, R^2 %.4f [%.4f, %.4f]\n", med(te_rmse), range(te_rmse).first,
-              range(te_rmse).second, med(te_r2), range(te_r2).first, range(te_r2).second);
-  if (!csv_out.empty()) write_text_atomic(csv_out, os.str(), c.force);
+  line("training", tr_rmse, tr_r2);
+  line("testing ", te_rmse, te_r2);
+  if (!csv_out.empty()) write_text_atomic(csv_out, seeds_csv(rows), c.force);
   return 0;
 }
 
 // ------------------------------------------------------------------ critical
+// one row of the printed table
+void print_case(const CriticalCase &c, const CriticalOptions &opt, size_t nmembers)
+{
+  const auto &r = c.result;
+  char ms[64], root[32], diff[32];
+  if (c.member_v.empty())
+    std::snprintf(ms, sizeof(ms), "- (0/%zu)", nmembers);
+  else
+    std::snprintf(ms, sizeof(ms), "%.1f +- %.1f (%zu/%zu)", c.member_mean, c.member_sd, c.member_v.size(), nmembers);
+  const bool below = r.outside < 0;
+  if (r.bracketed)
+    std::snprintf(root, sizeof(root), "%.3f", r.v_root);
+  else
+    std::snprintf(root, sizeof(root), "%s %g", below ? "<" : ">", below ? opt.vmin : opt.vmax);
+  std::snprintf(diff, sizeof(diff), "%.3f", std::fabs(r.v_root - r.v_ga));
+  std::printf("%8g %8g %12.4f %12s %10.3f %8s %18s %12.1f\n", c.mass, c.slab, r.target_depth, root, r.v_ga,
+              r.bracketed ? diff : "-", ms, c.v_ndrc);
+}
+
 int cmd_critical(const std::string &model_path, const std::vector<double> &masses,
                  const std::vector<double> &slabs, const std::string &crit, double vmin, double vmax,
                  double caliber, double length, double crh, double fc, unsigned seed, const std::string &csv_out,
@@ -345,7 +256,7 @@ int cmd_critical(const std::string &model_path, const std::vector<double> &masse
 {
   const Model m = load_model(model_path);
   // which model input is which: the roles the model stores
-  const int im = m.role("mass", model_path), ih = m.role("slab", model_path), iv = m.role("velocity", model_path);
+  const ModelRoles roles{m.role("mass", model_path), m.role("slab", model_path), m.role("velocity", model_path)};
 
   runwaydem::ProjectileShape shape;
   const std::string msg = shape.set_ogive(caliber, length, crh);
@@ -362,67 +273,13 @@ int cmd_critical(const std::string &model_path, const std::vector<double> &masse
               caliber, length, opt.s_com);
   std::printf("%8s %8s %12s %12s %10s %8s %18s %12s\n", "mass_kg", "slab_m", "target_DOP_m", "v_root_m_s", "v_GA_m_s",
               "|diff|", "members mean+-sd", "NDRC/Degen");
-  std::ostringstream os;
-  os << "mass_kg,slab_thickness_m,criterion,target_dop_m,v_critical_root_m_s,v_critical_ga_m_s,bracketed,"
-        "members_mean_m_s,members_sd_m_s,members_bracketed,ndrc_degen_perforation_m_s,range\n";
-  std::ostringstream conv;
-  std::vector<std::ostringstream> curves(masses.size()), marks(masses.size());
-  int ncurve = 0, n_outside[2] = {0, 0};
-  for (size_t im_ = 0; im_ < masses.size(); im_++)
+  std::vector<CriticalCase> cases;
+  int n_outside[2] = {0, 0};    // outside the range: 0 below vmin, 1 above vmax
+  for (double mass : masses)
     for (double h : slabs) {
-      const double mass = masses[im_];
-      auto dop_of = [&](const Model &mod, double v) {
-        std::vector<double> x(mod.inputs.size());
-        x[im] = mass;
-        x[ih] = h;
-        x[iv] = v;
-        return mod.predict(x);
-      };
-      const CriticalResult r = critical_velocity([&](double v) { return dop_of(m, v); }, h, opt);
-      // uncertainty: the critical velocity of every member on its own
-      std::vector<double> vm;
-      for (const auto &mem : m.members) {
-        Model one = m;
-        one.members = {mem};
-        CriticalOptions o1 = opt;
-        o1.ga.generations = 1;    // root finder only
-        o1.ga.population = 2;
-        const auto r1 = critical_velocity([&](double v) { return dop_of(one, v); }, h, o1);
-        if (r1.bracketed) vm.push_back(r1.v_root);
-      }
-      double mean = 0.0, sd = 0.0;
-      for (double v : vm) mean += v;
-      if (!vm.empty()) mean /= vm.size();
-      for (double v : vm) sd += (v - mean) * (v - mean);
-      if (vm.size() > 1) sd = std::sqrt(sd / (vm.size() - 1));
-      char ms[64];
-      if (vm.empty())
-        std::snprintf(ms, sizeof(ms), "- (0/%zu)", m.members.size());
-      else
-        std::snprintf(ms, sizeof(ms), "%.1f +- %.1f (%zu/%zu)", mean, sd, vm.size(), m.members.size());
-      const int side = r.outside < 0 ? 0 : 1;    // outside the range: 0 below vmin, 1 above vmax
-      char root[32], diff[32];
-      if (r.bracketed)
-        std::snprintf(root, sizeof(root), "%.3f", r.v_root);
-      else
-        std::snprintf(root, sizeof(root), "%s %g", side == 0 ? "<" : ">", side == 0 ? vmin : vmax);
-      if (!r.bracketed) n_outside[side]++;
-      std::snprintf(diff, sizeof(diff), "%.3f", std::fabs(r.v_root - r.v_ga));
-      const double v_ndrc = ndrc_degen_perforation_velocity(mass, caliber, fc, h);
-      std::printf("%8g %8g %12.4f %12s %10.3f %8s %18s %12.1f\n", mass, h, r.target_depth, root,
-                  r.v_ga, r.bracketed ? diff : "-", ms, v_ndrc);
-      os << mass << "," << h << "," << crit << "," << r.target_depth << ","
-         << (r.bracketed ? std::to_string(r.v_root) : "nan") << "," << r.v_ga << "," << (r.bracketed ? 1 : 0)
-         << "," << (vm.empty() ? std::string("nan") : std::to_string(mean)) << ","
-         << (vm.empty() ? std::string("nan") : std::to_string(sd)) << "," << vm.size() << "," << v_ndrc << ","
-         << (r.bracketed ? "in" : side == 0 ? "below_vmin" : "above_vmax") << "\n";
-      for (size_t g = 0; g < r.ga.history.size(); g++) conv << g << " " << r.ga.history[g] << "\n";
-      conv << "\n\n";
-      curves[im_] << "# mass " << mass << " kg, slab " << h << " m\n";
-      for (double v = vmin; v <= vmax + 1e-9; v += 1.0) curves[im_] << v << " " << dop_of(m, v) << "\n";
-      curves[im_] << "\n\n";
-      if (r.bracketed) marks[im_] << r.v_root << " " << r.target_depth << "\n";
-      ncurve++;
+      cases.push_back(critical_case(m, roles, mass, h, opt, caliber, fc));
+      print_case(cases.back(), opt, m.members.size());
+      if (!cases.back().result.bracketed) n_outside[cases.back().result.outside < 0 ? 0 : 1]++;
     }
   const char *mark[2] = {"<", ">"}, *where[2] = {"below", "above"}, *change[2] = {"lower --vmin", "raise --vmax"};
   const char *reach[2] = {"reach the target DOP already at vmin", "stay short of the target DOP up to vmax"};
@@ -431,30 +288,8 @@ int cmd_critical(const std::string &model_path, const std::vector<double> &masse
       std::printf("%d case(s) marked '%s %g' %s: the critical velocity lies %s the range searched (%s); the GA's "
                   "value there is where the DOP comes nearest the target, not a critical velocity\n",
                   n_outside[k], mark[k], k == 0 ? vmin : vmax, reach[k], where[k], change[k]);
-  if (!csv_out.empty()) write_text_atomic(csv_out, os.str(), force);
-  if (!png_prefix.empty()) {
-    write_text_atomic(png_prefix + "_ga.dat", conv.str(), true);
-    std::ostringstream g1;
-    g1 << "set logscale y\nset grid\nset xlabel 'generation'\nset ylabel '|DOP(v) - target| [m]'\n"
-       << "set title 'GA convergence of the critical-velocity search'\nunset key\n"
-       << "plot for [i=0:" << ncurve - 1 << "] '" << png_prefix << "_ga.dat' index i using 1:($2+1e-12) with lines\n";
-    gnuplot(g1.str(), png_prefix + "_ga.png");
-    for (size_t im_ = 0; im_ < masses.size(); im_++) {
-      char tag[32];
-      std::snprintf(tag, sizeof(tag), "%g", masses[im_]);
-      const std::string base = png_prefix + "_dop_m" + tag;
-      write_text_atomic(base + ".dat", curves[im_].str(), true);
-      write_text_atomic(base + "_crit.dat", marks[im_].str() + "\n", true);
-      std::ostringstream g2;
-      g2 << "set grid\nset xlabel 'striking velocity [m/s]'\nset ylabel 'DOP [m]'\nset key top left\n"
-         << "set title 'surrogate DOP, mass " << tag << " kg; points: critical velocity (" << crit << ")'\nplot ";
-      for (size_t k = 0; k < slabs.size(); k++)
-        g2 << "'" << base << ".dat' index " << k << " using 1:2 with lines lw 2 title 'h_c = " << slabs[k]
-           << " m', ";
-      g2 << "'" << base << "_crit.dat' using 1:2 with points pt 7 ps 1.5 lc rgb 'black' title 'critical'\n";
-      gnuplot(g2.str(), base + ".png");
-    }
-  }
+  if (!csv_out.empty()) write_text_atomic(csv_out, critical_csv(cases, crit), force);
+  if (!png_prefix.empty()) plot_critical(m, roles, cases, masses, slabs, opt, crit, png_prefix);
   return 0;
 }
 
@@ -462,31 +297,14 @@ int cmd_critical(const std::string &model_path, const std::vector<double> &masse
 int cmd_ballistic(const std::string &data, const std::string &vs_col, const std::string &vr_col,
                   const std::string &group, int boot, unsigned seed)
 {
-  const Table t = read_csv(data);
-  const int cs = t.numeric_column(vs_col), cr = t.numeric_column(vr_col);
-  std::vector<int> gcols;
-  for (const auto &g : split_names(group))
-    if (!g.empty()) gcols.push_back(t.numeric_column(g));
-  std::map<std::vector<double>, std::pair<std::vector<double>, std::vector<double>>> groups;
-  for (const auto &r : t.rows) {
-    std::vector<double> key;
-    for (int c : gcols) key.push_back(r[c]);
-    const double vr = std::isnan(r[cr]) ? 0.0 : r[cr];    // no crossing recorded: stopped
-    groups[key].first.push_back(r[cs]);
-    groups[key].second.push_back(vr);
-  }
+  const auto groups = ballistic_groups(read_csv(data), vs_col, vr_col, split_names(group));
   std::printf("Recht-Ipson Vr = a (Vs^p - Vbl^p)^(1/p); %d bootstrap resamples, 95%% interval\n", boot);
   for (const auto &g : groups) {
-    std::string name;
-    for (size_t k = 0; k < gcols.size(); k++) {
-      std::ostringstream v;
-      v << g.first[k];
-      name += (k ? ", " : "") + t.header[gcols[k]] + " " + v.str();
-    }
+    const char *name = g.name.empty() ? "all" : g.name.c_str();
     try {
-      const auto fit = fit_recht_ipson(g.second.first, g.second.second);
+      const auto fit = fit_recht_ipson(g.vs, g.vr);
       // the resamples keep the full fit's choice: p held, or p fitted
-      const auto bi = bootstrap_vbl(g.second.first, g.second.second, boot, seed, 0.95, fit.p_held ? fit.p : -1.0);
+      const auto bi = bootstrap_vbl(g.vs, g.vr, boot, seed, 0.95, fit.p_held ? fit.p : -1.0);
       const bool outside = (fit.v_stopped > 0.0 && fit.vbl < fit.v_stopped) || fit.vbl > fit.v_perforated;
       char bracket[96];
       if (fit.v_stopped > 0.0)
@@ -496,11 +314,10 @@ int cmd_ballistic(const std::string &data, const std::string &vs_col, const std:
         std::snprintf(bracket, sizeof(bracket), "no stopped shot (Vbl extrapolated below %g)", fit.v_perforated);
       std::printf("%s: Vbl = %.1f m/s [%.1f, %.1f] (%d fits), a = %.3f, p = %.2f%s, RMSE %.2f m/s, %zu shots, "
                   "%d perforating; %s\n",
-                  name.empty() ? "all" : name.c_str(), fit.vbl, bi.lo, bi.hi, bi.samples, fit.a, fit.p,
-                  fit.p_held ? " (held: 2 perforating velocities)" : "", fit.rmse, g.second.first.size(),
-                  fit.perforating, bracket);
+                  name, fit.vbl, bi.lo, bi.hi, bi.samples, fit.a, fit.p, fit.p_held ? " (held: 2 perforating velocities)" : "",
+                  fit.rmse, g.vs.size(), fit.perforating, bracket);
     } catch (const InputError &e) {
-      std::printf("%s: %s\n", name.empty() ? "all" : name.c_str(), e.what());
+      std::printf("%s: %s\n", name, e.what());
     }
   }
   return 0;
