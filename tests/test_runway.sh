@@ -51,9 +51,9 @@ done
 # decomp z cuts across the line (two ranks along z) and balances the cuts
 # after the ranks' times (fix balance), its DOP within 5% of the reference
 grid() { grep -E 'MPI processor grid' "$1" | tail -n 1 | sed 's/^ *//'; }
-grid np2/log.lammps | grep -qE '^[0-9]+ by [0-9]+ by 1 MPI' && ! grep -q '^fix *bal ' np2/log.lammps &&
-  echo "decomp line: $(grid np2/log.lammps), no fix balance" ||
-  { echo "FAIL: decomp line did not give a grid of one rank along z without fix balance"; status=1; }
+grid np2/log.lammps | grep -qE '^[0-9]+ by [0-9]+ by 1 MPI' && grep -qE '^fix *bal all balance 500 1.05 shift z 10 1.05 *$' np2/log.lammps &&
+  echo "decomp line: $(grid np2/log.lammps), fix balance without time weights" ||
+  { echo "FAIL: decomp line did not give a grid of one rank along z, balanced by atom counts"; status=1; }
 for tag in np2again np2z; do
   mkdir -p $tag
   extra=(); [ $tag = np2z ] && extra=(-var decomp z)
@@ -64,7 +64,7 @@ r_line=$(grep '^RESULT runway' np2/log.lammps | tail -n 1)
 r_again=$(grep '^RESULT runway' np2again/log.lammps | tail -n 1)
 if [ -n "$r_line" ] && [ "$r_line" = "$r_again" ]; then echo "decomp line: a second 2-rank run repeats the RESULT line"
 else echo "FAIL: two 2-rank runs with decomp line part: '$r_line' against '$r_again'"; status=1; fi
-if grid np2z/log.lammps | grep -q '^1 by 1 by 2 MPI' && grep -q '^fix *bal all balance 500' np2z/log.lammps; then
+if grid np2z/log.lammps | grep -q '^1 by 1 by 2 MPI' && grep -q '^fix *bal all balance 500 .* weight time 1.0' np2z/log.lammps; then
   dz=$(grep '^RESULT runway' np2z/log.lammps | tail -n 1 | tr ' ' '\n' | awk -F= '$1 == "dop_m" {print $2}')
   dr=$(awk '$1 == "dop_m" {print $2}' "$ref")
   awk -v g="$dz" -v r="$dr" 'BEGIN { d = (g - r) / r; if (d < 0) d = -d;
