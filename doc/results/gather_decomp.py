@@ -20,9 +20,15 @@ COLS = ["decomp", "run", "grid", "wall_s", "shot_loop_s", "pair_min_s", "pair_ma
         "bond_min_s", "bond_max_s", "comm_max_s", "dop_m"]
 
 
+LABELS = {"line": "line", "z": "z", "line_nobalance": "line without fix balance",
+          "line_nobalance_cutoff": "line without fix balance; ghost cutoff 2.5 rmax (1 + gap)"}
+
+
 def row(path):
     name = path.stem
     decomp, run = name.rsplit("_", 1)
+    if decomp not in LABELS:
+        sys.exit(f"gather_decomp: {path}: the name must be one of {sorted(LABELS)} and _N")
     text = path.read_text()
     sec = {m.group(1): (float(m.group(2)), float(m.group(4)))
            for m in re.finditer(r"^(Pair|Bond|Comm) +\| +([0-9.]+) +\| +([0-9.]+) +\| +([0-9.]+)", text, re.M)}
@@ -30,7 +36,7 @@ def row(path):
     grid = re.search(r"^GRID (\d+) by (\d+) by (\d+)", text, re.M).groups()
     pmin, pmax = sec["Pair"]
     return {
-        "decomp": decomp.replace("_", " "), "run": run, "grid": "x".join(grid),
+        "decomp": LABELS[decomp], "run": run, "grid": "x".join(grid),
         "wall_s": re.search(r"^WALL ([0-9.]+)", text, re.M).group(1),
         "shot_loop_s": re.search(r"^Loop time of ([0-9.]+)", text, re.M).group(1),
         "pair_min_s": f"{pmin:.1f}", "pair_max_s": f"{pmax:.1f}", "pair_spread": f"{pmax / pmin - 1:.0%}",
