@@ -2,7 +2,8 @@
 # runwaydem benchmarks (doc/performance.md records their results):
 #  1. bond + pair cost on one ~50,000-sphere bonded packing, side by side in
 #     this one invocation: bpm/mohr + mohr/contact, bpm/spring + pair
-#     bpm/spring (same particles, same bond network, same Kn), and pair
+#     bpm/spring (same particles, same bond network, same Kn), LAMMPS's
+#     shear-capable bpm/rotational + pair bpm/spring (the same Kn), and pair
 #     granular (hooke + linear_history) on the packing without bonds; intact
 #     (vibrating) and loaded (bonds breaking); REPEATS times each, median and
 #     spread of Loop time and of the Pair/Bond/Neigh/Comm/Modify sections;
@@ -56,7 +57,7 @@ run_case() {  # run_case model load ranks repeat
 
 echo "== styles, 1 rank, $repeats repeats x $steps steps"
 for r in $(seq 1 "$repeats"); do
-  for model in mohr spring granular; do
+  for model in mohr spring rotational granular; do
     for load in intact break; do run_case "$model" "$load" 1 "$r"; done
   done
 done
@@ -103,4 +104,15 @@ awk -F, 'NR > 1 { key = $1 "," $2 "," $3; n[key]++; loop[key, n[key]] = $8; bond
     if (("mohr,break,1" in n) && ("mohr,break,2" in n))
       printf "MPI speed-up of bpm/mohr (break) on 2 ranks: %.2fx\n", med(loop, "mohr,break,1", n["mohr,break,1"]) / med(loop, "mohr,break,2", n["mohr,break,2"]);
   }' "$csv" | tee "$out/summary.txt"
+# the 1-rank rows as doc/results/performance_bench.csv takes them (doc/performance.md)
+awk 'BEGIN { print "model,load,loop_s,spread_s,pair_s,bond_s,ns_atom_step,ns_bond_step,ratio_to_spring"
+             label["spring"] = "bpm/spring + pair bpm/spring"; label["mohr"] = "bpm/mohr + mohr/contact"
+             label["rotational"] = "bpm/rotational + pair bpm/spring"
+             label["granular"] = "pair granular hooke + linear_history (no bonds)"; nm = split("spring mohr rotational granular", order, " ") }
+     $3 == 1 && ($1 in label) { row[$1, $2] = $0 }
+     END { for (i = 1; i <= nm; i++) for (l = 1; l <= 2; l++) {
+             load = l == 1 ? "intact" : "break"; if (!((order[i], load) in row)) continue
+             split(row[order[i], load], f, " "); nb = order[i] == "granular"
+             printf "%s,%s,%.3f,%.3f,%.3f,%s,%.0f,%s,%s\n", label[order[i]], load, f[4], f[5], f[6], nb ? "-" : sprintf("%.3f", f[7]),
+                    f[8], nb ? "-" : sprintf("%.1f", f[9]), f[10] } }' "$out/summary.txt" > "$out/performance_bench.csv"
 echo "results in $out"
