@@ -7,7 +7,6 @@
 #include "analytic.h"
 #include "ballistic.h"
 #include "critical.h"
-#include "plot.h"
 #include "projectile_geometry.h"
 #include "surrogate.h"
 #include "surrogate_study.h"
@@ -16,12 +15,9 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <map>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 using namespace runwaydem::post;
 

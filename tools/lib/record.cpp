@@ -4,7 +4,6 @@
 #include "table.h"
 
 #include <cmath>
-#include <cstdlib>
 
 namespace runwaydem::post {
 
@@ -71,9 +70,8 @@ ShotRecord ShotRecord::from_result(const std::string &tag, const std::map<std::s
       r.texts_[f.name] = s;
       continue;
     }
-    char *end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0') throw InputError(where + ": RESULT " + f.key() + "=" + s + " is not a number");
+    double v = 0.0;
+    if (!parse_number(s, v)) throw InputError(where + ": RESULT " + f.key() + "=" + s + " is not a number");
     r.values_[f.name] = v;
   }
   const std::string crater = r.text("crater");

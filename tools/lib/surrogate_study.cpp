@@ -149,25 +149,13 @@ std::vector<SeedRow> seed_study(const Dataset &d, const TrainOptions &opt, int n
   for (int s = 0; s < nseeds; s++) {
     TrainOptions o = opt;
     o.seed = opt.seed + s;
-    const Split sp = random_split(static_cast<int>(d.X.size()), train_fraction, o.seed);
-    std::vector<std::vector<double>> Xt;
-    std::vector<double> yt;
-    for (int k : sp.train) {
-      Xt.push_back(d.X[k]);
-      yt.push_back(d.y[k]);
-    }
-    const Model m = train(Xt, yt, d.inputs, d.output, o);
-    std::vector<double> p1, a1, p2, a2;
+    const SplitReport r = train_split(d, train_fraction, o, nullptr);
     SeedRow row;
     row.seed = o.seed;
-    for (int k : sp.train) p1.push_back(m.predict(d.X[k])), a1.push_back(d.y[k]);
-    for (int k : sp.test) {
-      p2.push_back(m.predict(d.X[k]));
-      a2.push_back(d.y[k]);
+    row.training = r.training;
+    row.testing = r.testing;
+    for (int k : r.split.test)
       if (d.y[k] > 1.0) row.perforating_test_rows++;
-    }
-    row.training = metrics(p1, a1);
-    row.testing = metrics(p2, a2);
     rows.push_back(row);
     if (progress) {
       std::ostringstream msg;
