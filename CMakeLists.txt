@@ -31,6 +31,8 @@ include(cmake/LAMMPSDependency.cmake)
 set(MPI_CXX_SKIP_MPICXX TRUE)
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# the /omp styles (bond bpm/mohr/omp, pair mohr/contact/omp) use LAMMPS's OPENMP package
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 # ---------------------------------------------------------------------------
 # core library: physics and geometry shared by styles and tools (no LAMMPS)
@@ -55,7 +57,7 @@ target_compile_definitions(runwaydem_styles PUBLIC
   $<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_COMPILE_DEFINITIONS>)
 target_include_directories(runwaydem_styles PUBLIC
   $<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_INCLUDE_DIRECTORIES>)
-target_link_libraries(runwaydem_styles PUBLIC runwaydem_core MPI::MPI_CXX)
+target_link_libraries(runwaydem_styles PUBLIC runwaydem_core MPI::MPI_CXX OpenMP::OpenMP_CXX)
 set_target_properties(runwaydem_styles PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 # the plugin: `plugin load runwaydemplugin.so` in any LAMMPS >= 4Feb2025 built with PLUGIN

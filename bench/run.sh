@@ -7,7 +7,8 @@
 #     granular (hooke + linear_history) on the packing without bonds; intact
 #     (vibrating) and loaded (bonds breaking); REPEATS times each, median and
 #     spread of Loop time and of the Pair/Bond/Neigh/Comm/Modify sections;
-#  2. MPI scaling of bpm/mohr (1 and 2 ranks);
+#  2. MPI scaling of bpm/mohr (1 and 2 ranks), and MPI x OpenMP: the
+#     threaded styles (-sf omp) on 1 rank x 2 threads against 2 ranks x 1;
 #  3. the projectile fix's share of the step on a ~10^5-sphere target;
 #  4. wall time, particle count and peak memory of the example decks.
 # Usage: bench/run.sh [--repeats N] [--steps N] [--side L] [--out DIR]
@@ -42,16 +43,17 @@ nbonds=$(grep '^RESULT' prep.log | sed 's/.*nbonds=\([0-9]*\).*/\1/')
 echo "   $natoms spheres, $nbonds bonds"
 
 section() { awk -v s="$1" '$1 == s && $2 == "|" {print $5}' "$2"; }
-run_case() {  # run_case model load ranks repeat
-  local log="log_$1_$2_$3_$4"
+run_case() {  # run_case model load ranks repeat [threads: the /omp styles on that many threads a rank]
+  local log="log_$1_$2_$3_$4_${5:-0}" omp=()
+  [ -n "${5:-}" ] && omp=(-sf omp -pk omp "$5")
   mpirun -np "$3" "$lmp" -in "$here/in.case" -var DATA packing.data -var model "$1" -var load "$2" \
-    -var nsteps "$steps" -screen none -log "$log"
+    -var nsteps "$steps" -screen none -log "$log" "${omp[@]}"
   local loop pair bond neigh comm modify
   loop=$(grep 'Loop time' "$log" | tail -n 1 | awk '{print $4}')
   pair=$(section Pair "$log" | tail -n 1); bond=$(section Bond "$log" | tail -n 1)
   neigh=$(section Neigh "$log" | tail -n 1); comm=$(section Comm "$log" | tail -n 1)
   modify=$(section Modify "$log" | tail -n 1)
-  echo "$1,$2,$3,$4,$natoms,$nbonds,$steps,$loop,$pair,$bond,$neigh,$comm,$modify" >> "$csv.tmp"
+  echo "$1,$2,$3,$4,$natoms,$nbonds,$steps,$loop,$pair,$bond,$neigh,$comm,$modify" >> "${6:-$csv.tmp}"
   printf "   %-8s %-6s np=%s #%s: loop %8.3f s (pair %.3f, bond %.3f)\n" "$1" "$2" "$3" "$4" "$loop" "$pair" "$bond"
 }
 
@@ -66,6 +68,26 @@ for r in $(seq 1 "$repeats"); do
   for load in intact break; do run_case mohr "$load" 2 "$r"; done
 done
 mv "$csv.tmp" "$csv"
+echo "== MPI x OpenMP of bpm/mohr: 1 rank x 2 threads (-sf omp -pk omp 2), 2 ranks x 1 (-sf omp -pk omp 1), 2 x 1 plain"
+hyb="$out/hybrid.csv"
+echo "layout,load,ranks,repeat,natoms,nbonds,steps,loop_s,pair_s,bond_s,neigh_s,comm_s,modify_s" > "$hyb.tmp"
+for r in $(seq 1 "$repeats"); do
+  for load in intact break; do
+    run_case mohr "$load" 1 "$r" 2 "$hyb.tmp"; sed -i '$ s/^mohr,/1x2 omp,/' "$hyb.tmp"
+    run_case mohr "$load" 2 "$r" 1 "$hyb.tmp"; sed -i '$ s/^mohr,/2x1 omp,/' "$hyb.tmp"
+    run_case mohr "$load" 2 "$r" "" "$hyb.tmp"; sed -i '$ s/^mohr,/2x1,/' "$hyb.tmp"
+  done
+done
+mv "$hyb.tmp" "$hyb"
+# medians over the repeats, the table doc/results/performance_hybrid.csv takes (doc/performance.md)
+awk -F, 'NR > 1 { k = $1 "," $2; n[k]++; L[k, n[k]] = $8; P[k, n[k]] = $9; B[k, n[k]] = $10; if (!(k in seen)) { seen[k]; ord[++m] = k } }
+  function med(a, k, c,   i, j, t, v) { for (i = 1; i <= c; i++) v[i] = a[k, i];
+      for (i = 1; i <= c; i++) for (j = i + 1; j <= c; j++) if (v[j] < v[i]) { t = v[i]; v[i] = v[j]; v[j] = t }
+      return c % 2 ? v[(c + 1) / 2] : 0.5 * (v[c / 2] + v[c / 2 + 1]) }
+  END { print "layout,load,loop_s,pair_s,bond_s,repeats,vs_2x1"
+        for (i = 1; i <= m; i++) { k = ord[i]; split(k, p, ","); ref = "2x1," p[2]
+          printf "%s,%s,%.3f,%.3f,%.3f,%d,%.2f\n", p[1], p[2], med(L, k, n[k]), med(P, k, n[k]), med(B, k, n[k]), n[k],
+                 med(L, k, n[k]) / med(L, ref, n[ref]) } }' "$hyb" | tee "$out/performance_hybrid.csv"
 
 echo "== projectile share of the step (target ~10^5 spheres)"
 "$lmp" -in "$here/in.projectile_share" -screen none -log proj.log

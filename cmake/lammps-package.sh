@@ -5,6 +5,8 @@
 # lmp driver). Dropped into a LAMMPS source tree as src/RUNWAYDEM and listed
 # among cmake/CMakeLists.txt's STANDARD_PACKAGES, it builds with LAMMPS's
 # CMake (-D PKG_RUNWAYDEM=on -D PKG_BPM=on -D PKG_GRANULAR=on; doc/README.md).
+# The /omp variants go to DEST/OPENMP, for LAMMPS's src/OPENMP (as the other
+# packages' /omp styles live there).
 #   bash cmake/lammps-package.sh DEST        (DEST must not exist, or be empty)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -15,6 +17,8 @@ if [ -e "$dest" ] && [ -n "$(ls -A "$dest" 2> /dev/null)" ]; then
 fi
 mkdir -p "$dest"
 cp "$top"/pair_styles/*.{h,cpp} "$top"/fixes/*.{h,cpp} "$dest"/
+mkdir -p "$dest/OPENMP"
+mv "$dest"/*_omp.{h,cpp} "$dest/OPENMP"/
 # the core files the styles include, and the ones those include in turn
 need=$(grep -ho '#include "[^"]*"' "$dest"/*.h "$dest"/*.cpp | sed 's/#include "\(.*\)"/\1/' | sort -u)
 while :; do
@@ -34,6 +38,8 @@ cat > "$dest/README" << 'TXT'
 RUNWAYDEM: bonded discrete elements for runway penetration (runwaydem).
 Styles: bond bpm/mohr, pair mohr/contact, compute bpm/mohr/broken,
 fix projectile, fix wall/servo, fix restart/forces, command create_bonds/gap.
-Needs the BPM and GRANULAR packages. Documentation: the runwaydem doc/ pages.
+Needs the BPM and GRANULAR packages. OPENMP/: the threaded variants bond
+bpm/mohr/omp and pair mohr/contact/omp, for LAMMPS's src/OPENMP (they need
+the OPENMP package). Documentation: the runwaydem doc/ pages.
 TXT
-echo "lammps-package.sh: $(ls "$dest" | wc -l) files in $dest"
+echo "lammps-package.sh: $(ls "$dest" | grep -vc '^OPENMP$') files in $dest, $(ls "$dest/OPENMP" | wc -l) in $dest/OPENMP"

@@ -259,15 +259,13 @@ inline void BondBPMMohr::bond_force(int type, int i1, int i2, const BondKinemati
 /* ----------------------------------------------------------------------
    the bond's force on i1 and -force on i2 (where this rank owns them or
    newton bond is on), and the torque of its tangential part about each
-   centre: T = (contact - centre) x F
+   centre: T = (contact - centre) x F, into fa and torque (the atoms' or a
+   thread's)
 ------------------------------------------------------------------------- */
 
-inline void BondBPMMohr::apply_force(int i1, int i2, int nlocal, int newton_bond,
-                                     const BondKinematics &k, const double f[3],
-                                     const double ft[3]) const
+void BondBPMMohr::apply_force(int i1, int i2, int nlocal, int newton_bond, const BondKinematics &k,
+                              const double f[3], const double ft[3], double **fa, double **torque) const
 {
-  double **fa = atom->f;
-  double **torque = atom->torque;
   const double *n = k.n;
   const double t[3] = {n[1] * ft[2] - n[2] * ft[1], n[2] * ft[0] - n[0] * ft[2],
                        n[0] * ft[1] - n[1] * ft[0]};
@@ -287,15 +285,31 @@ inline void BondBPMMohr::apply_force(int i1, int i2, int nlocal, int newton_bond
    the bond's part of the spheres' confinement (pair_coeff mohr/contact ...
    confine k, pair_mohr_contact.cpp): a Fn about each centre, Fn = f.n the
    normal force (compression positive), for owned spheres (newton bond is
-   off: each rank computes the bonds of its atoms)
+   off: each rank computes the bonds of its atoms); atomic where threads
+   share the spheres
 ------------------------------------------------------------------------- */
 
-inline void BondBPMMohr::add_confinement(double *csum, int i1, int i2, int nlocal, const BondKinematics &k,
-                                         const double f[3]) const
+void BondBPMMohr::add_confinement(double *csum, int i1, int i2, int nlocal, const BondKinematics &k,
+                                  const double f[3], bool atomic) const
 {
   const double fn = f[0] * k.n[0] + f[1] * k.n[1] + f[2] * k.n[2];
-  if (i1 < nlocal) csum[i1] += k.a1 * fn;
-  if (i2 < nlocal) csum[i2] += k.a2 * fn;
+  if (!atomic) {
+    if (i1 < nlocal) csum[i1] += k.a1 * fn;
+    if (i2 < nlocal) csum[i2] += k.a2 * fn;
+    return;
+  }
+  if (i1 < nlocal) {
+#if defined(_OPENMP)
+#pragma omp atomic
+#endif
+    csum[i1] += k.a1 * fn;
+  }
+  if (i2 < nlocal) {
+#if defined(_OPENMP)
+#pragma omp atomic
+#endif
+    csum[i2] += k.a2 * fn;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -314,9 +328,132 @@ inline void BondBPMMohr::record_break(int failure, const MohrBond::BondLoad &loa
   }
 }
 
+/* ----------------------------------------------------------------------
+   bond n of the bond list through one step: its atoms ordered by tag (so
+   both ranks of a split bond, newton off, compute identical numbers), its
+   kinematics, the shear spring rotated into the current contact plane and
+   advanced, the elastic state of Eq. (5), the failure law of its type and,
+   unless it fails (st.failure), its force; false for a bond already off.
+   A bond made after the first run gets its reference length here (one
+   thread at a time: the atoms' history arrays are shared).
+------------------------------------------------------------------------- */
+
+bool BondBPMMohr::bond_step(int n, int shearupdate, bool advice, double &w2max, BondStep &st)
+{
+  int **bondlist = neighbor->bondlist;
+  const int type = bondlist[n][2];
+  if (type <= 0) return false;
+  st.i1 = bondlist[n][0];
+  st.i2 = bondlist[n][1];
+  if (atom->tag[st.i2] < atom->tag[st.i1]) std::swap(st.i1, st.i2);
+  const int i1 = st.i1, i2 = st.i2;
+
+  double *hist = fix_bond_history->bondstore[n];
+  double r0 = hist[0];
+  if (r0 < EPSILON || std::isnan(r0)) {
+#if defined(_OPENMP)
+#pragma omp critical(bpm_mohr_atoms)
+#endif
+    r0 = store_bond(n, i1, i2);
+  }
+
+  double xb_b, fs0_b, mup_b;
+  bond_params(type, i1, i2, st.kn, st.ks, xb_b, fs0_b, mup_b);
+  if (advice) w2max = MAX(w2max, st.kn / reduced_mass(i1, i2));
+  kinematics(i1, i2, st.k);
+
+  double sv[3] = {hist[1], hist[2], hist[3]};
+  const double dt = update->dt;
+  if (shearupdate) MohrCommon::update_shear(sv, st.k.n, st.k.vt, dt);
+
+  // the elastic state: normal spring Xn = r - r0 (> 0 stretched), Fn = Kn Xn
+  // (tension positive), the shear spring and the strength of Eq. (5)
+  MohrBond::BondLoad &load = st.load;
+  load.xn = st.k.r - r0;
+  load.xb = xb_b;
+  load.fn = st.kn * load.xn;
+  load.ks = st.ks;
+  load.s2 = sv[0] * sv[0] + sv[1] * sv[1] + sv[2] * sv[2];
+  load.fsmax = fs0_b - mup_b * load.fn;
+
+  st.keep = 1.0;
+  st.failure = 0;
+  if (break_flag) {
+    const MohrBond::FailureLaw &law = laws[type];
+    const double gc = law.kind() == MohrBond::FailureLaw::SOFTEN
+        ? law.ductility(atom->radius[i1] + atom->radius[i2], st.kn, xb_b) : 0.0;
+    const MohrBond::Outcome o = law.step(load, gc, hist[4], shearupdate, dt);
+    if (o.failure) {
+      st.failure = o.failure;
+      return true;
+    }
+    st.keep = o.keep;
+  }
+  if (shearupdate)
+    for (int m = 0; m < 3; m++) hist[1 + m] = sv[m];
+  bond_force(type, i1, i2, st.k, load, st.kn, sv, st.keep, st.f, st.ft);
+  return true;
+}
+
+/* ----------------------------------------------------------------------
+   bond n fails in this step: its state for store/local, the counts, and
+   its removal from the bond list and the atoms (BondBPM::process_broken);
+   one thread at a time in bond_style bpm/mohr/omp
+------------------------------------------------------------------------- */
+
+void BondBPMMohr::break_bond(int n, const BondStep &st)
+{
+  record_break(st.failure, st.load, st.i1 < atom->nlocal || force->newton_bond);
+  neighbor->bondlist[n][2] = 0;
+  process_broken(st.i1, st.i2);
+}
+
+// the elastic energy of an intact bond (a softened one keeps keep x its
+// tension and shear parts, compression in full)
+double BondBPMMohr::bond_energy(const BondStep &st) const
+{
+  const double keep_n = st.load.xn > 0.0 ? st.keep : 1.0;
+  return 0.5 * keep_n * st.kn * st.load.xn * st.load.xn + 0.5 * st.keep * st.ks * st.load.s2;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void BondBPMMohr::compute(int eflag, int vflag)
+{
+  double *csum = compute_begin(eflag, vflag);
+
+  const int nbondlist = neighbor->nbondlist;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  const int shearupdate = update->setupflag ? 0 : 1;
+  const bool advice = update->setupflag != 0;
+  double w2max = 0.0;
+
+  for (int n = 0; n < nbondlist; n++) {
+    BondStep st;
+    if (!bond_step(n, shearupdate, advice, w2max, st)) continue;
+    if (st.failure) {
+      break_bond(n, st);
+      continue;
+    }
+    apply_force(st.i1, st.i2, nlocal, newton_bond, st.k, st.f, st.ft, atom->f, atom->torque);
+    if (csum) add_confinement(csum, st.i1, st.i2, nlocal, st.k, st.f, false);
+    if (evflag)
+      ev_tally_xyz(st.i1, st.i2, nlocal, newton_bond, bond_energy(st), st.f[0], st.f[1], st.f[2], st.k.del[0],
+                   st.k.del[1], st.k.del[2]);
+  }
+
+  compute_end(advice, w2max);
+}
+
+/* ----------------------------------------------------------------------
+   compute()'s work before its bond loop: the reference lengths at the
+   first run, the history after a restart file, ev_init; returns the
+   pair's confinement sums of this step (open with pair_coeff ... confine
+   k, else nullptr)
+------------------------------------------------------------------------- */
+
+double *BondBPMMohr::compute_begin(int eflag, int vflag)
 {
   if (!fix_bond_history->stored_flag) {
     fix_bond_history->stored_flag = true;
@@ -341,89 +478,18 @@ void BondBPMMohr::compute(int eflag, int vflag)
   if (hybrid_flag) fix_bond_history->compress_history();
 
   ev_init(eflag, vflag);
+  return pair_confine ? pair_confine->confinement_sums() : nullptr;
+}
 
-  double *radius = atom->radius;
-  tagint *tag = atom->tag;
-  int **bondlist = neighbor->bondlist;
-  const int nbondlist = neighbor->nbondlist;
-  const int nlocal = atom->nlocal;
-  const int newton_bond = force->newton_bond;
-  const int shearupdate = update->setupflag ? 0 : 1;
-  const double dt = update->dt;
-  double **bondstore = fix_bond_history->bondstore;
-  const bool advice = update->setupflag != 0;
-  double w2max = 0.0;
-  // the pair's confinement sums of this step, open when it has confine k
-  double *csum = pair_confine ? pair_confine->confinement_sums() : nullptr;
+/* ----------------------------------------------------------------------
+   compute()'s work after its bond loop: the history back to the hybrid's
+   layout, the confinement sums closed, the time step advice at a setup
+   (w2max: the largest Kn/m_eff of this rank's bonds), the counts summed
+   before a restart file
+------------------------------------------------------------------------- */
 
-  for (int n = 0; n < nbondlist; n++) {
-    const int type = bondlist[n][2];
-    if (type <= 0) continue;
-
-    // order by tag so both ranks of a split bond (newton off) compute identical numbers
-    int i1 = bondlist[n][0];
-    int i2 = bondlist[n][1];
-    if (tag[i2] < tag[i1]) std::swap(i1, i2);
-
-    double *hist = bondstore[n];
-    double r0 = hist[0];
-    if (r0 < EPSILON || std::isnan(r0)) r0 = store_bond(n, i1, i2);
-
-    double kn_b, ks_b, xb_b, fs0_b, mup_b;
-    bond_params(type, i1, i2, kn_b, ks_b, xb_b, fs0_b, mup_b);
-    if (advice) w2max = MAX(w2max, kn_b / reduced_mass(i1, i2));
-
-    BondKinematics k;
-    kinematics(i1, i2, k);
-
-    // shear displacement: rotate into the current contact plane keeping its
-    // magnitude, then add this step's tangential displacement
-    double sv[3] = {hist[1], hist[2], hist[3]};
-    if (shearupdate) MohrCommon::update_shear(sv, k.n, k.vt, dt);
-
-    // the elastic state: normal spring Xn = r - r0 (> 0 stretched), Fn = Kn Xn
-    // (tension positive), the shear spring and the strength of Eq. (5)
-    MohrBond::BondLoad load;
-    load.xn = k.r - r0;
-    load.xb = xb_b;
-    load.fn = kn_b * load.xn;
-    load.ks = ks_b;
-    load.s2 = sv[0] * sv[0] + sv[1] * sv[1] + sv[2] * sv[2];
-    load.fsmax = fs0_b - mup_b * load.fn;
-
-    double keep = 1.0;
-    if (break_flag) {
-      const MohrBond::FailureLaw &law = laws[type];
-      const double gc = law.kind() == MohrBond::FailureLaw::SOFTEN
-          ? law.ductility(radius[i1] + radius[i2], kn_b, xb_b) : 0.0;
-      const MohrBond::Outcome o = law.step(load, gc, hist[4], shearupdate, dt);
-      if (o.failure) {
-        record_break(o.failure, load, i1 < nlocal || newton_bond);
-        bondlist[n][2] = 0;
-        process_broken(i1, i2);
-        continue;
-      }
-      keep = o.keep;
-    }
-
-    if (shearupdate) {
-      hist[1] = sv[0];
-      hist[2] = sv[1];
-      hist[3] = sv[2];
-    }
-
-    double fb[3], ft[3];
-    bond_force(type, i1, i2, k, load, kn_b, sv, keep, fb, ft);
-    apply_force(i1, i2, nlocal, newton_bond, k, fb, ft);
-    if (csum) add_confinement(csum, i1, i2, nlocal, k, fb);
-
-    if (evflag) {
-      const double keep_n = load.xn > 0.0 ? keep : 1.0;
-      const double ebond = 0.5 * keep_n * kn_b * load.xn * load.xn + 0.5 * keep * ks_b * load.s2;
-      ev_tally_xyz(i1, i2, nlocal, newton_bond, ebond, fb[0], fb[1], fb[2], k.del[0], k.del[1], k.del[2]);
-    }
-  }
-
+void BondBPMMohr::compute_end(bool advice, double w2max)
+{
   if (hybrid_flag) fix_bond_history->uncompress_history();
   if (pair_confine) pair_confine->confinement_close();
 
@@ -595,7 +661,7 @@ void BondBPMMohr::init_style()
                "sphere or bpm/sphere)");
 
   rot_flag = (atom->omega_flag && atom->torque_flag) ? 1 : 0;
-  pair_confine = dynamic_cast<PairMohrContact *>(force->pair_match("mohr/contact", 1, 0));
+  pair_confine = dynamic_cast<PairMohrContact *>(MohrCommon::contact_pair(force));
   sync_counts();
   laws.assign(atom->nbondtypes + 1, MohrBond::FailureLaw());
   for (int i = 1; i <= atom->nbondtypes; i++)

@@ -78,9 +78,26 @@ class BondBPMMohr : public BondBPM {
   void kinematics(int, int, BondKinematics &) const;
   void bond_force(int, int, int, const BondKinematics &, const MohrBond::BondLoad &, double,
                   const double[3], double, double[3], double[3]) const;
-  void apply_force(int, int, int, int, const BondKinematics &, const double[3], const double[3]) const;
+  void apply_force(int, int, int, int, const BondKinematics &, const double[3], const double[3], double **,
+                   double **) const;
   void record_break(int, const MohrBond::BondLoad &, bool);
-  void add_confinement(double *, int, int, int, const BondKinematics &, const double[3]) const;
+  void add_confinement(double *, int, int, int, const BondKinematics &, const double[3], bool) const;
+
+  // one bond through one step, shared with bond_style bpm/mohr/omp
+  struct BondStep {
+    int i1, i2;                   // its atoms, ordered by tag
+    BondKinematics k;
+    MohrBond::BondLoad load;      // the elastic state and strength
+    double kn, ks;                // its springs
+    double keep;                  // softening: the share of the force kept (1 intact)
+    int failure;                  // 0, or the mode it fails in at this step
+    double f[3], ft[3];           // its force on i1 and the force's tangential part
+  };
+  double *compute_begin(int, int);
+  void compute_end(bool, double);
+  bool bond_step(int, int, bool, double &, BondStep &);
+  void break_bond(int, const BondStep &);
+  double bond_energy(const BondStep &) const;
   void timestep_advice();
   void sync_counts();
 

@@ -6,6 +6,9 @@
 
 #include "compute_bpm_mohr_broken.h"
 
+#include "mohr_common.h"
+
+
 #include "bond.h"
 #include "error.h"
 #include "force.h"
@@ -34,8 +37,8 @@ ComputeBPMMohrBroken::~ComputeBPMMohrBroken()
 
 void ComputeBPMMohrBroken::init()
 {
-  if (!force->bond || strcmp(force->bond_style, "bpm/mohr") != 0)
-    error->all(FLERR, "Compute bpm/mohr/broken requires bond_style bpm/mohr, not {}",
+  if (!force->bond || force->bond != MohrCommon::mohr_bond(force))
+    error->all(FLERR, "Compute bpm/mohr/broken requires bond_style bpm/mohr or bpm/mohr/omp, not {}",
                force->bond ? force->bond_style : "none");
 }
 

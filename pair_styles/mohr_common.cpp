@@ -5,6 +5,7 @@
 #include "mohr_common.h"
 
 #include "error.h"
+#include "force.h"
 #include "lammps.h"
 #include "utils.h"
 
@@ -161,4 +162,19 @@ MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int 
     error->all(FLERR, "Illegal {}: confine {} needs crush sigma_c lock (it raises the crushing strength)", cmd,
                c.confine);
   return c;
+}
+
+/* ---------------------------------------------------------------------- */
+
+Pair *MohrCommon::contact_pair(Force *force)
+{
+  Pair *p = force->pair_match("mohr/contact", 1, 0);
+  return p ? p : force->pair_match("mohr/contact/omp", 1, 0);
+}
+
+Bond *MohrCommon::mohr_bond(Force *force)
+{
+  if (!force->bond) return nullptr;
+  Bond *b = force->bond_match("bpm/mohr");
+  return b ? b : force->bond_match("bpm/mohr/omp");
 }

@@ -12,6 +12,10 @@
 namespace LAMMPS_NS {
 class LAMMPS;
 
+class Bond;
+class Force;
+class Pair;
+
 namespace MohrCommon {
 
 enum Mode { MICRO = 0, MACRO = 1 };
@@ -92,6 +96,13 @@ inline void update_shear(double s[3], const double n[3], const double vt[3], dou
   s[1] += vt[1] * dt;
   s[2] += vt[2] * dt;
 }
+
+// this package's pair and bond as LAMMPS holds them, with or without the
+// OPENMP suffix (pair_style mohr/contact/omp, bond_style bpm/mohr/omp):
+// the pair mohr/contact (one instance, or hybrid's only one), the bond
+// bpm/mohr (or hybrid's), nullptr where there is none
+Pair *contact_pair(Force *);
+Bond *mohr_bond(Force *);
 
 }    // namespace MohrCommon
 }    // namespace LAMMPS_NS

@@ -95,10 +95,8 @@ void PairMohrContact::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  double **x = atom->x;
   double **f = atom->f;
   double **torque = atom->torque;
-  double *radius = atom->radius;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   double *special_lj = force->special_lj;
@@ -123,8 +121,6 @@ void PairMohrContact::compute(int eflag, int vflag)
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const double xtmp = x[i][0], ytmp = x[i][1], ztmp = x[i][2];
-    const double radi = radius[i];
     int *touch = firsttouch[i];
     double *allshear = firstshear[i];
     int *jlist = firstneigh[i];
@@ -137,59 +133,104 @@ void PairMohrContact::compute(int eflag, int vflag)
       // bonded pair: the bond style acts
       if (factor_lj == 0.0) continue;
 
-      const double delx = xtmp - x[j][0];
-      const double dely = ytmp - x[j][1];
-      const double delz = ztmp - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const double radsum = radi + radius[j];
+      double del[3];
       double *shear = &allshear[MohrContactModel::NHISTORY * jj];
-
-      if (rsq >= radsum * radsum) {
-        touch[jj] = 0;
-        for (int k = 0; k < MohrContactModel::NHISTORY; k++) shear[k] = 0.0;
-        continue;
-      }
-
-      fill_contact(i, j, c);
-      c.r = sqrt(rsq);
-      const double rinv = 1.0 / c.r;
-      c.n[0] = delx * rinv;
-      c.n[1] = dely * rinv;
-      c.n[2] = delz * rinv;
-      c.hist = shear;
-      if (confined) c.pconf = MAX(0.0, 0.5 * (pused[i] + pused[j]));    // tension does not weaken
-      touch[jj] = 1;
-      model->contact_force(c, out);
+      if (!contact_pair(i, j, touch[jj], shear, pused, c, out, del)) continue;
 
       // j gets the opposite force and rolling torque, and its own sliding torque
       const bool jtoo = newton_pair || j < nlocal;
-      if (confined) {
-        // lever arms a = R - delta / 2 of the normal force about each centre
-        const double overlap = radsum - c.r;
-        pacc[i] += (radi - 0.5 * overlap) * out.fn;
-        if (jtoo) pacc[j] += (radius[j] - 0.5 * overlap) * out.fn;
-      }
-      for (int k = 0; k < 3; k++) {
-        f[i][k] += out.f[k];
-        torque[i][k] += out.tq_i[k];
-        if (jtoo) {
-          f[j][k] -= out.f[k];
-          torque[j][k] += out.tq_j[k];
-        }
-      }
-      if (out.rolling)
-        for (int k = 0; k < 3; k++) {
-          torque[i][k] -= out.roll[k];
-          if (jtoo) torque[j][k] += out.roll[k];
-        }
-
+      if (confined) add_confinement(i, j, jtoo, c.r, out.fn, false);
+      add_contact(i, j, jtoo, out, f, torque);
       if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, out.energy, 0.0, out.f[0], out.f[1], out.f[2], delx, dely, delz);
+        ev_tally_xyz(i, j, nlocal, newton_pair, out.energy, 0.0, out.f[0], out.f[1], out.f[2], del[0], del[1], del[2]);
     }
   }
 
   if (confined && !bond_closes) confinement_close();
   if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   one neighbour pair i-j of compute(): when the spheres touch, the contact
+   law's force on i (out) with the contact's geometry and history in c and
+   del = x_i - x_j; when they do not, false, and the history cleared
+------------------------------------------------------------------------- */
+
+bool PairMohrContact::contact_pair(int i, int j, int &touch, double *shear, const double *pused, MohrContact &c,
+                                   MohrContactForce &out, double del[3]) const
+{
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  del[0] = x[i][0] - x[j][0];
+  del[1] = x[i][1] - x[j][1];
+  del[2] = x[i][2] - x[j][2];
+  const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+  const double radsum = radius[i] + radius[j];
+  if (rsq >= radsum * radsum) {
+    touch = 0;
+    for (int k = 0; k < MohrContactModel::NHISTORY; k++) shear[k] = 0.0;
+    return false;
+  }
+  fill_contact(i, j, c);
+  c.r = sqrt(rsq);
+  const double rinv = 1.0 / c.r;
+  for (int k = 0; k < 3; k++) c.n[k] = del[k] * rinv;
+  c.hist = shear;
+  if (pused) c.pconf = MAX(0.0, 0.5 * (pused[i] + pused[j]));    // tension does not weaken
+  touch = 1;
+  model->contact_force(c, out);
+  return true;
+}
+
+/* ----------------------------------------------------------------------
+   the contact's force and torques on i and, where jtoo (newton pair on or
+   j owned), the opposite force, its own sliding torque and the opposite
+   rolling torque on j, into f and torque (the atoms' or a thread's)
+------------------------------------------------------------------------- */
+
+void PairMohrContact::add_contact(int i, int j, bool jtoo, const MohrContactForce &out, double **f,
+                                  double **torque)
+{
+  for (int k = 0; k < 3; k++) {
+    f[i][k] += out.f[k];
+    torque[i][k] += out.tq_i[k];
+    if (jtoo) {
+      f[j][k] -= out.f[k];
+      torque[j][k] += out.tq_j[k];
+    }
+  }
+  if (out.rolling)
+    for (int k = 0; k < 3; k++) {
+      torque[i][k] -= out.roll[k];
+      if (jtoo) torque[j][k] += out.roll[k];
+    }
+}
+
+/* ----------------------------------------------------------------------
+   the contact's lever arms a = R - delta / 2 times its normal force fn into
+   the confinement sums of i and (jtoo) j; atomic where threads share them
+------------------------------------------------------------------------- */
+
+void PairMohrContact::add_confinement(int i, int j, bool jtoo, double r, double fn, bool atomic)
+{
+  const double *radius = atom->radius;
+  const double half_overlap = 0.5 * (radius[i] + radius[j] - r);
+  const double ai = (radius[i] - half_overlap) * fn, aj = (radius[j] - half_overlap) * fn;
+  if (atomic) {
+#if defined(_OPENMP)
+#pragma omp atomic
+#endif
+    pacc[i] += ai;
+    if (jtoo) {
+#if defined(_OPENMP)
+#pragma omp atomic
+#endif
+      pacc[j] += aj;
+    }
+    return;
+  }
+  pacc[i] += ai;
+  if (jtoo) pacc[j] += aj;
 }
 
 /* ----------------------------------------------------------------------
@@ -380,15 +421,24 @@ void PairMohrContact::init_style()
                "(atom style sphere or bpm/sphere)");
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair mohr/contact requires ghost atoms store velocity: use comm_modify vel yes");
+  // the contact history in the plain fix NEIGH_HISTORY, also under `suffix
+  // omp` (the base class would ask for its suffixed variant): LAMMPS's
+  // FixNeighHistoryOMP ignores nondefault_history_transfer and would hand
+  // the partner a negated plastic overlap
+  if (history && !fix_history) {
+    const auto cmd = fmt::format("NEIGH_HISTORY_HH{} all NEIGH_HISTORY {}", instance_me, size_history);
+    fix_history = dynamic_cast<FixNeighHistory *>(
+        modify->replace_fix("NEIGH_HISTORY_HH_DUMMY" + std::to_string(instance_me), cmd, 0));
+    fix_history->pair = this;
+  }
   PairGranHookeHistory::init_style();
   // one value each way per step: p_used forward, the sums of a Fn reverse
   comm_forward = 1;
   comm_reverse = 1;
   inext = iused = -1;
   if (model->confined()) confinement_fix();
-  // the bond style finds this pair as pair_match("mohr/contact", 1, 0) (one instance)
-  bond_closes = model->confined() && force->bond && force->bond_match("bpm/mohr") &&
-      force->pair_match("mohr/contact", 1, 0) == this;
+  // the bond style finds this pair as MohrCommon::contact_pair (one instance)
+  bond_closes = model->confined() && MohrCommon::mohr_bond(force) && MohrCommon::contact_pair(force) == this;
   summing = false;
 }
 

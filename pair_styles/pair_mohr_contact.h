@@ -21,6 +21,7 @@ namespace LAMMPS_NS {
 
 class MohrContactModel;
 struct MohrContact;
+struct MohrContactForce;
 
 // Reuses the neighbor-list request, contact-history fix (NEIGH_HISTORY),
 // cutoff from the particle radii and freeze handling of gran/hooke/history;
@@ -71,6 +72,12 @@ class PairMohrContact : public PairGranHookeHistory {
   std::string confine_suffix() const;
   double *confinement_begin();
   double confinement_used(int, int) const;
+
+  // the neighbour loop's parts, shared with pair mohr/contact/omp
+  bool contact_pair(int, int, int &, double *, const double *, MohrContact &, MohrContactForce &,
+                    double[3]) const;
+  static void add_contact(int, int, bool, const MohrContactForce &, double **, double **);
+  void add_confinement(int, int, bool, double, double, bool);
 
   // atoms i and j as the contact law sees them (not r, n, the history)
   void fill_contact(int, int, MohrContact &) const;

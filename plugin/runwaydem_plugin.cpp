@@ -7,12 +7,14 @@
 #include "version.h"
 
 #include "bond_bpm_mohr.h"
+#include "bond_bpm_mohr_omp.h"
 #include "compute_bpm_mohr_broken.h"
 #include "create_bonds_gap.h"
 #include "fix_projectile.h"
 #include "fix_restart_forces.h"
 #include "fix_wall_servo.h"
 #include "pair_mohr_contact.h"
+#include "pair_mohr_contact_omp.h"
 
 using namespace LAMMPS_NS;
 
@@ -48,6 +50,10 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
       (void *) &create1<BondBPMMohr>);
   add("pair", "mohr/contact", "runwaydem compression-only spring contact with Coulomb friction",
       (void *) &create1<PairMohrContact>);
+  add("bond", "bpm/mohr/omp", "runwaydem bond bpm/mohr, threaded (package omp)",
+      (void *) &create1<BondBPMMohrOMP>);
+  add("pair", "mohr/contact/omp", "runwaydem pair mohr/contact, threaded (package omp)",
+      (void *) &create1<PairMohrContactOMP>);
   add("compute", "bpm/mohr/broken", "runwaydem broken-bond counts by failure mode",
       (void *) &create2<ComputeBPMMohrBroken>);
   add("fix", "projectile", "runwaydem rigid analytic-nose projectile with penalty contact",

@@ -67,7 +67,7 @@ add_test(NAME lammps_package
           "-I$<JOIN:${LAMMPS_HEADER_DIRS};$<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_INCLUDE_DIRECTORIES>;${MPI_CXX_INCLUDE_DIRS},;-I>"
           "-D$<JOIN:$<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_COMPILE_DEFINITIONS>,;-D>"
   COMMAND_EXPAND_LISTS)
-set_tests_properties(lammps_package PROPERTIES PASS_REGULAR_EXPRESSION "PASS: 7 styles")
+set_tests_properties(lammps_package PROPERTIES PASS_REGULAR_EXPRESSION "PASS: 7 styles and 2 /omp variants")
 
 # in-process LAMMPS tests of the styles (the plugin is loaded via LAMMPS_PLUGIN_PATH)
 function(runwaydem_style_test name)
@@ -94,7 +94,7 @@ set_tests_properties(build_errors PROPERTIES TIMEOUT 300)
 add_test(NAME lmp_lists_styles
   COMMAND ${CMAKE_BINARY_DIR}/lmp -log none -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/list_styles.in)
 set_tests_properties(lmp_lists_styles PROPERTIES
-  PASS_REGULAR_EXPRESSION "bond style plugin bpm/mohr.*pair style plugin mohr/contact.*compute style plugin bpm/mohr/broken.*fix style plugin projectile.*fix style plugin restart/forces.*fix style plugin wall/servo.*command style plugin create_bonds/gap"
+  PASS_REGULAR_EXPRESSION "bond style plugin bpm/mohr.*pair style plugin mohr/contact.*bond style plugin bpm/mohr/omp.*pair style plugin mohr/contact/omp.*compute style plugin bpm/mohr/broken.*fix style plugin projectile.*fix style plugin restart/forces.*fix style plugin wall/servo.*command style plugin create_bonds/gap"
   FAIL_REGULAR_EXPRESSION "ERROR")
 
 # deck tests: the bonded-beam example with 1 and 2 ranks, and loaded as a plugin into stock LAMMPS

@@ -3,7 +3,10 @@
 # about 3,100 spheres: initial forces equal to 1e-12 relative for 1, 2, 4 ranks
 # and newton pair on/off; after 200 steps with breakage, positions agree to
 # 1e-6 of the mean diameter and broken-bond counts within 1%; with spins and
-# rolling friction, 2 ranks newton off against 1 rank, and a visible effect.
+# rolling friction, 2 ranks newton off against 1 rank, and a visible effect;
+# the threaded styles (-sf omp -pk omp 2: bond bpm/mohr/omp, pair
+# mohr/contact/omp) on 1 rank and on 2 ranks newton off, to the same limits,
+# and their energy and virial tallies (global and per atom) within 1e-9.
 #   test_invariance.sh <lmp> <deck>
 lmp=$1 deck=$2
 source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
@@ -17,6 +20,8 @@ run 1 off np1off
 run 2 on np2
 run 4 on np4
 run 2 off np2off
+run 1 on omp -sf omp -pk omp 2
+run 2 off omp2off -sf omp -pk omp 2
 # spinning spheres with rolling friction (pair_coeff ... rolling 0.3): the
 # same on 2 ranks with newton pair off, and different from no rolling friction
 run 1 on spin -var spin 2000
@@ -38,6 +43,7 @@ run 4 on crush4 -var crush 1e5
 run 1 on conf -var crush 1e5 -var confine 2
 run 2 off conf2off -var crush 1e5 -var confine 2
 run 4 on conf4 -var crush 1e5 -var confine 2
+run 1 on confomp -var crush 1e5 -var confine 2 -sf omp -pk omp 2
 status=0
 posdiff() {  # largest coordinate difference of two position dumps (same atoms, sorted by id; 9 header lines)
   [ -s "$1" ] && [ -s "$2" ] || return 1
@@ -48,7 +54,12 @@ posdiff() {  # largest coordinate difference of two position dumps (same atoms, 
 broken_ref=$(grep '^RESULT' log_ref | tail -n 1 | sed 's/.*broken_total=\([0-9.]*\).*/\1/')
 echo "reference (1 rank, newton pair on): broken bonds after 200 steps = $broken_ref"
 [ "${broken_ref%.*}" -gt 0 ] || { echo "FAIL: no bond broke in the reference run"; status=1; }
-for t in np1off np2 np4 np2off; do
+for t in omp omp2off confomp; do  # the threaded runs used both threaded styles
+  for s in "bond_style bpm/mohr/omp" "pair mohr/contact/omp"; do
+    grep -q "$s" "log_$t" || { echo "FAIL: $t: the log shows no $s"; status=1; }
+  done
+done
+for t in np1off np2 np4 np2off omp omp2off; do
   # forces and torques at step 0 (skip the 9 header lines); relative to |a|+|b|
   awk 'FNR==NR { if (FNR>9) for (k=2;k<=7;k++) ref[FNR,k]=$k; next }
        FNR>9 { for (k=2;k<=7;k++) { a=ref[FNR,k]; b=$k; s=(a<0?-a:a)+(b<0?-b:b);
@@ -81,12 +92,24 @@ keywords() {  # keywords <log> <pair_coeff tail>: the deck wrote the pair_coeff 
   grep -q "^pair_coeff *\\* \\* macro 30e9 0.15 0.5 rolling 0 $2\$" "$1" ||
     { echo "FAIL: $1 has no pair_coeff ... $2"; status=1; }
 }
+tally() {  # tally <reference tag> <tag>...: energies and virials (global, per-atom sums) at step 0 and 200 within 1e-9
+  local ref=$1 t; shift
+  for t in "$@"; do
+    paste <(grep '^TALLY' "log_$ref") <(grep '^TALLY' "log_$t") | awk -v t="$t" '
+      { n++; for (k = 2; k <= 9; k++) { a = $k; b = $(k + 9); s = (a < 0 ? -a : a) + (b < 0 ? -b : b);
+          d = (a - b < 0 ? b - a : a - b); if (s > 1e-300 && d / s > m) m = d / s } }
+      END { printf "%s energy and virial tallies: %d lines, max rel diff %.3g (limit 1e-9)\n", t, n, m;
+            exit (n != 2 || m > 1e-9) }' || status=1
+  done
+}
+tally ref np2off omp omp2off
+tally conf confomp
 same "rolling friction" roll roll2off
 differs "rolling friction vs none" spin roll
 keywords log_crush "crush 1e5 0.2"
 same crushing crush crush2off crush4
 differs "crushing vs elastic contacts" ref crush
 keywords log_conf "crush 1e5 0.2 confine 2"
-same "confined crushing" conf conf2off conf4
+same "confined crushing" conf conf2off conf4 confomp
 differs "confined vs bare crushing" crush conf
 exit $status

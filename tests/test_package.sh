@@ -3,7 +3,8 @@
 # a temporary folder, every source compiles there with only that folder and
 # the stock LAMMPS headers on the include path (as in a LAMMPS src/RUNWAYDEM);
 # the core (src/) includes nothing but itself and the standard library; the
-# assembly refuses a non-empty destination.
+# /omp variants come in OPENMP/ and compile there too; the assembly refuses
+# a non-empty destination.
 #   test_package.sh CXX [-I... -D...]
 set -uo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,8 +20,12 @@ for s in BondStyle PairStyle FixStyle ComputeStyle CommandStyle; do
 done
 n=$(grep -l '^\(Bond\|Pair\|Fix\|Compute\|Command\)Style(' "$work"/RUNWAYDEM/*.h | wc -l)
 [ "$n" = 7 ] || fail "$n style headers, expected 7"
-for f in "$work"/RUNWAYDEM/*.cpp; do
-  "$cxx" -std=c++17 -fsyntax-only -I"$work/RUNWAYDEM" "$@" "$f" 2> "$work/err.txt" ||
+# the /omp variants in OPENMP/ (for LAMMPS's src/OPENMP), none in the package itself
+n_omp=$(grep -l '^\(Bond\|Pair\)Style(.*/omp,' "$work"/RUNWAYDEM/OPENMP/*.h 2> /dev/null | wc -l)
+[ "$n_omp" = 2 ] || fail "$n_omp /omp style headers in OPENMP/, expected 2"
+grep -l '^\(Bond\|Pair\)Style(.*/omp,' "$work"/RUNWAYDEM/*.h > /dev/null 2>&1 && fail "an /omp style outside OPENMP/"
+for f in "$work"/RUNWAYDEM/*.cpp "$work"/RUNWAYDEM/OPENMP/*.cpp; do
+  "$cxx" -std=c++17 -fsyntax-only -fopenmp -I"$work/RUNWAYDEM" "$@" "$f" 2> "$work/err.txt" ||
     { fail "$(basename "$f") does not compile in the flat package"; head -n 5 "$work/err.txt"; }
 done
 # the core: quoted includes only of its own files
@@ -32,5 +37,5 @@ done
 mkdir -p "$work/full" && touch "$work/full/x"
 out=$(bash "$top/cmake/lammps-package.sh" "$work/full" 2>&1) && fail "a non-empty destination was not refused"
 echo "$out" | grep -q "exists and is not empty" || fail "refusal message: $out"
-[ "$status" = 0 ] && echo "PASS: $n styles, $(ls "$work"/RUNWAYDEM/*.cpp | wc -l) sources compile flat"
+[ "$status" = 0 ] && echo "PASS: $n styles and $n_omp /omp variants, $(ls "$work"/RUNWAYDEM/*.cpp "$work"/RUNWAYDEM/OPENMP/*.cpp | wc -l) sources compile flat"
 exit "$status"
