@@ -463,3 +463,8 @@ set_tests_properties(deck_compaction PROPERTIES ENVIRONMENT "${_deck_env}" TIMEO
 # doc/results' gather scripts (resistance fits, quasi-static screens) on hand-made folders
 add_test(NAME gather_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_gather.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(gather_scripts PROPERTIES PASS_REGULAR_EXPRESSION "PASS: gather scripts" TIMEOUT 60)
+
+# bench/run.sh's MPI x OpenMP section end to end on a tiny packing (the
+# timings themselves are the benchmark's, doc/performance.md)
+add_test(NAME bench_hybrid_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bench.sh ${CMAKE_SOURCE_DIR}/bench/run.sh)
+set_tests_properties(bench_hybrid_smoke PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASS: bench")
