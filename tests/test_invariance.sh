@@ -45,6 +45,12 @@ run 2 off conf2off -var crush 1e5 -var confine 2
 run 4 on conf4 -var crush 1e5 -var confine 2
 run 1 on confomp -var crush 1e5 -var confine 2 -sf omp -pk omp 2
 status=0
+# an /omp style without package omp: LAMMPS's refusal, by name
+sed 's#^pair_style .*mohr/contact$#pair_style mohr/contact/omp#' "$deck" > noomp.in
+out=$("$lmp" -in noomp.in -log none -var tag noomp 2>&1) &&
+  { echo "FAIL: pair_style mohr/contact/omp ran without package omp"; status=1; }
+echo "$out" | grep -q "The 'package omp' command is required for /omp styles" ||
+  { echo "FAIL: no package omp refusal: $out"; status=1; }
 posdiff() {  # largest coordinate difference of two position dumps (same atoms, sorted by id; 9 header lines)
   [ -s "$1" ] && [ -s "$2" ] || return 1
   awk 'FNR==NR { if (FNR>9) for (k=2;k<=4;k++) ref[FNR,k]=$k; next }
