@@ -468,3 +468,9 @@ set_tests_properties(gather_scripts PROPERTIES PASS_REGULAR_EXPRESSION "PASS: ga
 # timings themselves are the benchmark's, doc/performance.md)
 add_test(NAME bench_hybrid_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bench.sh ${CMAKE_SOURCE_DIR}/bench/run.sh)
 set_tests_properties(bench_hybrid_smoke PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASS: bench")
+
+# decks/runway/critical.sh's bracketing, bisection, resume and refusals on a stand-in lmp
+add_test(NAME critical_driver
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_critical.sh ${CMAKE_SOURCE_DIR}/decks/runway/critical.sh
+          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/mock_runway_lmp.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(critical_driver PROPERTIES ENVIRONMENT "${_deck_env}" TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASS: critical-velocity driver")
