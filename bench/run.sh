@@ -51,9 +51,10 @@ echo "   $natoms spheres, $nbonds bonds"
 
 section() { awk -v s="$1" '$1 == s && $2 == "|" {print $5}' "$2"; }
 run_case() {  # run_case model load ranks repeat [threads: the /omp styles on that many threads a rank]
-  local log="log_$1_$2_$3_$4_${5:-0}" omp=()
-  [ -n "${5:-}" ] && omp=(-sf omp -pk omp "$5")
-  mpirun -np "$3" "$lmp" -in "$here/in.case" -var DATA packing.data -var model "$1" -var load "$2" \
+  local log="log_$1_$2_$3_$4_${5:-0}" omp=() bind=()
+  # threads: Open MPI binds a rank to one core by default (np <= 2), which would put them all on it
+  [ -n "${5:-}" ] && omp=(-sf omp -pk omp "$5") && bind=(--bind-to none)
+  mpirun "${bind[@]}" -np "$3" "$lmp" -in "$here/in.case" -var DATA packing.data -var model "$1" -var load "$2" \
     -var nsteps "$steps" -screen none -log "$log" "${omp[@]}"
   local loop pair bond neigh comm modify
   loop=$(grep 'Loop time' "$log" | tail -n 1 | awk '{print $4}')
@@ -115,11 +116,12 @@ section_styles() {
 }
 
 section_hybrid() {
-  echo "== MPI x OpenMP of bpm/mohr: 1 rank x 2 threads (-sf omp -pk omp 2), 2 ranks x 1 (-sf omp -pk omp 1), 2 x 1 plain"
+  echo "== MPI x OpenMP of bpm/mohr: 1 rank plain, 1 rank x 2 threads (-sf omp -pk omp 2), 2 ranks x 1 (-sf omp -pk omp 1), 2 ranks plain"
   hyb="$out/hybrid.csv"
   echo "layout,load,ranks,repeat,natoms,nbonds,steps,loop_s,pair_s,bond_s,neigh_s,comm_s,modify_s" > "$hyb.tmp"
   for r in $(seq 1 "$repeats"); do
     for load in intact break; do
+      run_case mohr "$load" 1 "$r" "" "$hyb.tmp"; sed -i '$ s/^mohr,/1x1,/' "$hyb.tmp"
       run_case mohr "$load" 1 "$r" 2 "$hyb.tmp"; sed -i '$ s/^mohr,/1x2 omp,/' "$hyb.tmp"
       run_case mohr "$load" 2 "$r" 1 "$hyb.tmp"; sed -i '$ s/^mohr,/2x1 omp,/' "$hyb.tmp"
       run_case mohr "$load" 2 "$r" "" "$hyb.tmp"; sed -i '$ s/^mohr,/2x1,/' "$hyb.tmp"
@@ -131,10 +133,10 @@ section_hybrid() {
     function med(a, k, c,   i, j, t, v) { for (i = 1; i <= c; i++) v[i] = a[k, i];
         for (i = 1; i <= c; i++) for (j = i + 1; j <= c; j++) if (v[j] < v[i]) { t = v[i]; v[i] = v[j]; v[j] = t }
         return c % 2 ? v[(c + 1) / 2] : 0.5 * (v[c / 2] + v[c / 2 + 1]) }
-    END { print "layout,load,loop_s,pair_s,bond_s,repeats,vs_2x1"
-          for (i = 1; i <= m; i++) { k = ord[i]; split(k, p, ","); ref = "2x1," p[2]
-            printf "%s,%s,%.3f,%.3f,%.3f,%d,%.2f\n", p[1], p[2], med(L, k, n[k]), med(P, k, n[k]), med(B, k, n[k]), n[k],
-                   med(L, k, n[k]) / med(L, ref, n[ref]) } }' "$hyb" | tee "$out/performance_hybrid.csv"
+    END { print "layout,load,loop_s,pair_s,bond_s,repeats,speedup"
+          for (i = 1; i <= m; i++) { k = ord[i]; split(k, p, ","); ref = "1x1," p[2]
+            printf "%s,%s,%.3f,%.3f,%.3f,%d,%.2fx\n", p[1], p[2], med(L, k, n[k]), med(P, k, n[k]), med(B, k, n[k]), n[k],
+                   med(L, ref, n[ref]) / med(L, k, n[k]) } }' "$hyb" | tee "$out/performance_hybrid.csv"
 
 }
 

@@ -10,12 +10,38 @@
 
 namespace runwaydem {
 
+namespace {
+// each output's name beside its enumerator: the compiler checks that the
+// table follows the enum's order and covers it (the k-th name is f_ID[k+1])
+struct OutputName {
+  ProjectileOutput id;
+  const char *name;
+};
+constexpr OutputName OUTPUT_NAMES[] = {
+    {OUT_TIME, "time"},           {OUT_TIP_X, "tip_x"},       {OUT_TIP_Y, "tip_y"},
+    {OUT_TIP_Z, "tip_z"},         {OUT_TIP_DEPTH, "tip_depth"}, {OUT_VELOCITY, "velocity"},
+    {OUT_ACCEL, "accel"},         {OUT_DECEL_G, "decel_g"},   {OUT_FORCE, "force"},
+    {OUT_DOP, "dop"},             {OUT_VRES, "vres"},         {OUT_PERFORATED, "perforated"},
+    {OUT_COM_DEPTH, "com_depth"}, {OUT_TAIL_DEPTH, "tail_depth"}, {OUT_SPEED, "speed"},
+    {OUT_CONTACTS, "contacts"},   {OUT_YAW_DEG, "yaw_deg"},   {OUT_PEAK_G, "peak_g"},
+    {OUT_MASS, "mass"}};
+constexpr bool names_follow_enum()
+{
+  if (sizeof(OUTPUT_NAMES) / sizeof(OUTPUT_NAMES[0]) != NOUTPUT) return false;
+  for (int k = 0; k < NOUTPUT; k++)
+    if (OUTPUT_NAMES[k].id != k) return false;
+  return true;
+}
+static_assert(names_follow_enum(), "OUTPUT_NAMES must list every ProjectileOutput once, in the enum's order");
+}    // namespace
+
 const std::vector<std::string> &projectile_output_names()
 {
-  static const std::vector<std::string> names = {
-      "time",  "tip_x",    "tip_y",      "tip_z",      "tip_depth", "velocity", "accel",
-      "decel_g", "force",  "dop",        "vres",       "perforated", "com_depth", "tail_depth",
-      "speed", "contacts", "yaw_deg",    "peak_g",     "mass"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const OutputName &o : OUTPUT_NAMES) v.emplace_back(o.name);
+    return v;
+  }();
   return names;
 }
 

@@ -114,12 +114,13 @@ int cmd_train(const Common &c, const std::string &model_path, const std::string 
 {
   const Dataset d = load(c);
   const TrainOptions opt = options(c);
-  if (!c.quiet) {
-    const Split s = random_split(static_cast<int>(d.X.size()), fraction, c.seed);
-    std::cerr << "dem-surrogate: training on " << s.train.size() << " rows, testing on " << s.test.size()
-              << " (seed " << c.seed << ")\n";
-  }
+  if (!c.quiet)
+    std::cerr << "dem-surrogate: training on " << fraction << " of " << d.X.size() << " rows (seed " << c.seed
+              << ")\n";
   const SplitReport r = train_split(d, fraction, opt, progress(c));
+  if (!c.quiet)
+    std::cerr << "dem-surrogate: trained on " << r.split.train.size() << " rows, tested on " << r.split.test.size()
+              << "\n";
   print_metrics("training", r.training);
   if (r.testing.n > 0) print_metrics("testing", r.testing);
   write_text_atomic(model_path, split_json(r, fraction).dump(2) + "\n", c.force);
