@@ -5,7 +5,8 @@
 # critical velocities and are at most 5 m/s wide; a second call runs nothing;
 # a search stopped by a failed run resumes with only the runs it lacked; the
 # bracket moves down (tip) and up (tail) when the first one misses; every
-# run's RESULT in runs.csv; bad input refused by name.
+# run's RESULT in runs.csv; a surrogate's first bracket (--bracket-from)
+# halves the runs; bad input refused by name.
 #   test_critical.sh <critical.sh> <mock lmp> <dem-collect folder>
 crit=$1 mock=$2 tools=$3
 source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
@@ -52,6 +53,27 @@ bracket tail6/critical.csv 0 450
 "$crit" --mass 13 --slab 0.30 --criterion tip --bracket 100,120 --packings 1 --max-runs 4 --out few --lmp "$mock" > few.log 2>&1 && fail "--max-runs 4 was not enforced"
 grep -q "packing 0: more than 4 runs" few.log || fail "max-runs message: $(tail -2 few.log)"
 
+# the first bracket from a surrogate trained on the stand-in's depths (tip:
+# 150 m/s at 0.30 m): the same brackets in 4 runs a packing, not 8
+python3 - > train.csv << 'PY'
+print("mass_kg,slab_thickness_m,striking_velocity_m_s,dop_m")
+for m in (9, 13):
+    for h in (0.2, 0.3, 0.4):
+        for v in range(100, 320, 20):
+            print(f"{m},{h},{v},{0.002 * v:.6g}")
+PY
+"$tools/dem-surrogate" train --data train.csv --ensemble 3 --no-ga --epochs 300 --train-fraction 1 --model model.json --quiet > train.log 2>&1 ||
+  { cat train.log; fail "training the surrogate"; }
+: > "$MOCK_COUNT"
+"$crit" --mass 13 --slab 0.30 --criterion tip --bracket 100,300 --bracket-from model.json --out sur --lmp "$mock" > sur.log 2>&1 ||
+  { cat sur.log; fail "the search from the surrogate's bracket"; }
+bracket sur/critical.csv 0 150
+bracket sur/critical.csv 1 145
+[ "$(runs)" = 8 ] || fail "$(runs) runs from the surrogate's bracket, expected 8 (4 a packing)"
+grep -q "the surrogate model.json: 150.[0-9] +- [0-9.]* m/s, first bracket" sur.log || fail "no surrogate bracket line: $(head -2 sur.log)"
+awk -F, 'NR > 1 && !($8 > 148 && $8 < 153 && $9 > 0) { bad = 1 } END { exit bad }' sur/critical.csv ||
+  fail "critical.csv's surrogate columns: $(cat sur/critical.csv)"
+
 refused() {  # refused <message part> <arguments...>
   local want=$1 out; shift
   out=$("$crit" --lmp "$mock" "$@" 2>&1) && { fail "accepted: $*"; return; }
@@ -66,5 +88,7 @@ refused "--packings 0 is not a positive integer" --mass 13 --slab 0.3 --packings
 refused "-var v0 after --: critical.sh sets it" --mass 13 --slab 0.3 --out r1 -- -var v0 200
 refused "holds another search (mass=13 slab=0.30" --mass 9 --slab 0.30 --out com
 refused "unknown option '--speed'" --speed 3
+refused "--bracket-from nosuch.json: no such file" --mass 13 --slab 0.3 --bracket-from nosuch.json --out r2
+refused "finds no critical velocity between 300 and 400 m/s" --mass 13 --slab 0.3 --criterion tip --bracket 300,400 --bracket-from model.json --out r3
 [ "$status" = 0 ] && echo "PASS: critical-velocity driver"
 exit "$status"

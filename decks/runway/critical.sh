@@ -8,8 +8,8 @@
 # decks/runway/README.md.
 #
 #   critical.sh --mass KG --slab M [--criterion tip|com|tail] [--bracket LO,HI] [--tol DV]
-#               [--packings N] [--max-runs N] [--out DIR] [--np R] [--jobs N] [--lmp PATH]
-#               [-- -var NAME VALUE ...]
+#               [--bracket-from MODEL] [--packings N] [--max-runs N] [--out DIR] [--np R]
+#               [--jobs N] [--lmp PATH] [-- -var NAME VALUE ...]
 #
 #   --criterion  the point of the body that must reach the concrete/sand interface
 #                for a run to count as perforating, as dem-surrogate critical:
@@ -17,6 +17,11 @@
 #                charge at the interface), tail (dop_m - plength >= slab)
 #   --bracket    the first two velocities [m/s] (default 150,350); a bracket that
 #                does not hold the critical velocity is moved by its width
+#   --bracket-from  the first bracket from a surrogate of the DOP (a dem-surrogate
+#                model, e.g. trained on earlier runs' runs.csv): the critical
+#                velocity its ensemble finds between the --bracket velocities,
+#                mean +- 2 standard deviations (at least +- tol / 2); recorded in
+#                critical.csv (surrogate_m_s, surrogate_sd_m_s)
 #   --tol        bisect until v_high - v_low <= DV (default 5 m/s)
 #   --packings   N packings, salt 0 .. N-1, each searched on its own (default 2)
 #   --max-runs   runs a packing may take (default 16)
@@ -31,7 +36,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 decks=$(cd "$here/.." && pwd)
-mass="" slab="" criterion=com bracket=150,350 tol=5 npack=2 maxruns=16 out=critical np=1 jobs=0
+mass="" slab="" criterion=com bracket=150,350 tol=5 npack=2 maxruns=16 out=critical np=1 jobs=0 model=""
 lmp=$decks/../build/lmp
 [ -x "$lmp" ] || lmp=lmp
 die() { echo "critical.sh: error: $*" >&2; exit 2; }
@@ -41,6 +46,7 @@ while [ $# -gt 0 ]; do
     --slab) slab=${2:?}; shift 2 ;;
     --criterion) criterion=${2:?}; shift 2 ;;
     --bracket) bracket=${2:?}; shift 2 ;;
+    --bracket-from) model=${2:?}; shift 2 ;;
     --tol) tol=${2:?}; shift 2 ;;
     --packings) npack=${2:?}; shift 2 ;;
     --max-runs) maxruns=${2:?}; shift 2 ;;
@@ -78,17 +84,39 @@ done
 ncores=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc 2>/dev/null || echo 1)
 [ "$jobs" -gt 0 ] || jobs=$(( ncores / np > 0 ? ncores / np : 1 ))
 lmpbin=$(command -v "$lmp") || die "--lmp $lmp: not found"
-collect=$(dirname "$lmpbin")/dem-collect
-[ -x "$collect" ] || collect=$(command -v dem-collect || true)
+tool() { local t; t=$(dirname "$lmpbin")/$1; [ -x "$t" ] || t=$(command -v "$1" || true); echo "$t"; }
+collect=$(tool dem-collect)
+if [ -n "$model" ]; then
+  [ -f "$model" ] || die "--bracket-from $model: no such file"
+  surrogate=$(tool dem-surrogate)
+  [ -n "$surrogate" ] || die "--bracket-from needs dem-surrogate (next to $lmpbin or on PATH)"
+fi
 export OMPI_ALLOW_RUN_AS_ROOT=${OMPI_ALLOW_RUN_AS_ROOT:-1} OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}
 mkdir -p "$out/packs"
 out=$(cd "$out" && pwd)
 # a search folder holds one case: refuse to mix another one into it
-setup="mass=$mass slab=$slab criterion=$criterion plength=$plength extra=${extra[*]:-}"
+setup="mass=$mass slab=$slab criterion=$criterion plength=$plength model=$model extra=${extra[*]:-}"
 if [ -f "$out/case.txt" ] && [ "$(cat "$out/case.txt")" != "$setup" ]; then
   die "$out holds another search ($(cat "$out/case.txt")): use another --out"
 fi
 echo "$setup" > "$out/case.txt"
+
+# the surrogate's first bracket: its ensemble's critical velocity, mean +- 2 sd
+smean="" ssd=""
+if [ -n "$model" ]; then
+  "$surrogate" critical --model "$model" --criterion "$criterion" --masses "$mass" --slabs "$slab" \
+    --vmin "$vlo" --vmax "$vhi" --length "$plength" --csv "$out/surrogate.csv" --force > "$out/surrogate.txt" 2>&1 ||
+    die "dem-surrogate critical on $model failed (see $out/surrogate.txt)"
+  read -r smean ssd < <(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    NR == 2 { m = $c["members_mean_m_s"]; s = $c["members_sd_m_s"]
+              if (m == "nan") { m = $c["v_critical_root_m_s"]; s = 0 }
+              print m, s }' "$out/surrogate.csv")
+  [ -n "$smean" ] && [ "$smean" != nan ] ||
+    die "the surrogate $model finds no critical velocity between $vlo and $vhi m/s (see $out/surrogate.txt): widen --bracket"
+  read -r vlo vhi < <(awk -v m="$smean" -v s="$ssd" -v t="$tol" 'BEGIN { h = 2 * s; if (h < t / 2) h = t / 2
+    lo = m - h; if (lo < 0.1) lo = 0.1; printf "%.1f %.1f\n", lo, m + h }')
+  echo "critical.sh: the surrogate $model: $(printf %.1f "$smean") +- $(printf %.1f "$ssd") m/s, first bracket $vlo-$vhi m/s"
+fi
 
 launch() { if [ "$np" -gt 1 ]; then echo mpirun -np "$np" "$lmpbin"; else echo "$lmpbin"; fi; }
 vfmt() { awk -v v="$1" 'BEGIN { printf "%.1f", v }'; }
@@ -154,17 +182,20 @@ while [ $running -gt 0 ]; do wait -n || status=1; running=$((running - 1)); done
 
 # the brackets, and their range over the packings
 {
-  echo "mass_kg,slab_thickness_m,criterion,packing,v_low_m_s,v_high_m_s,dem_runs"
+  echo "mass_kg,slab_thickness_m,criterion,packing,v_low_m_s,v_high_m_s,dem_runs,surrogate_m_s,surrogate_sd_m_s"
   for ((s = 0; s < npack; s++)); do
-    [ -f "$out/p$s/bracket.txt" ] && awk -v m="$mass" -v h="$slab" -v c="$criterion" \
-      '{ printf "%s,%s,%s,%s,%s,%s,%s\n", m, h, c, $1, $2, $3, $4 }' "$out/p$s/bracket.txt"
+    [ -f "$out/p$s/bracket.txt" ] && awk -v m="$mass" -v h="$slab" -v c="$criterion" -v sm="${smean:-nan}" -v sd="${ssd:-nan}" \
+      '{ printf "%s,%s,%s,%s,%s,%s,%s,%s,%s\n", m, h, c, $1, $2, $3, $4, sm, sd }' "$out/p$s/bracket.txt"
   done
 } > "$out/critical.csv.tmp"
 mv "$out/critical.csv.tmp" "$out/critical.csv"
 ndone=$(($(wc -l < "$out/critical.csv") - 1))
 if [ -n "$collect" ]; then
-  dirs=("$out"/p*/v*/)
-  "$collect" "${dirs[@]}" -o "$out/runs.csv" --force --quiet || { echo "critical.sh: error: $collect could not write $out/runs.csv" >&2; status=1; }
+  dirs=()
+  for d in "$out"/p*/v*/; do [ -f "$d/DONE" ] && dirs+=("$d"); done
+  if [ ${#dirs[@]} -gt 0 ]; then
+    "$collect" "${dirs[@]}" -o "$out/runs.csv" --force --quiet || { echo "critical.sh: error: $collect could not write $out/runs.csv" >&2; status=1; }
+  fi
 fi
 [ "$ndone" -eq "$npack" ] || { echo "critical.sh: $((npack - ndone)) of $npack packings not bracketed: run the same command again to resume" >&2; exit 1; }
 awk -F, -v m="$mass" -v h="$slab" -v c="$criterion" -v n="$npack" 'NR > 1 { lo = (NR == 2 || $5 < lo) ? $5 : lo; hi = (NR == 2 || $6 > hi) ? $6 : hi; r += $7 }
