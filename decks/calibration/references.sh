@@ -90,7 +90,9 @@ done
 # linear interpolation in the reference table
 hjc_p() { awk -F, -v e="$1" '!/^#/ && $1 != "mu" { if ($2 >= e && n) { printf "%.6g", p0 + ($3 - p0) * (e - e0) / ($2 - e0); exit } e0 = $2; p0 = $3; n = 1 }' "$ref"; }
 hjc_e() { awk -F, -v p="$1" '!/^#/ && $1 != "mu" { if ($3 >= p && n) { printf "%.6g", e0 + ($2 - e0) * (p - p0) / ($3 - p0); exit } e0 = $2; p0 = $3; n = 1 }' "$ref"; }
-c="lmp -in compaction.in -var data cube10f.data -var params concrete_calibrated.params"
+# the commands in the tables: the parameters file and the LAMMPS arguments this call was given
+pargs="-var params $(basename "$params")${*:+ $*}"
+c="lmp -in compaction.in -var data cube10f.data $pargs"
 l=log_compaction
 {
   echo "quantity,unit,hjc_reference,simulated,simulated_over_reference,command"
@@ -113,10 +115,10 @@ fc=23e6 k=4.1
   for p in 0 10 50 100 200; do
     if [ $p = 0 ]; then
       q=$(val log_0MPa max_stress_Pa) e=$(val log_0MPa strain_at_max)
-      cmd="lmp -in uniaxial.in -var data cubef.data -var params concrete_calibrated.params -var rate 0.05 -var image no"
+      cmd="lmp -in uniaxial.in -var data cubef.data $pargs -var rate 0.05 -var image no"
     else
       q=$(val log_${p}MPa q_peak_Pa) e=$(val log_${p}MPa strain_at_peak)
-      cmd="lmp -in triaxial.in -var data cubef.data -var params concrete_calibrated.params -var pconf ${p}e6 -var rate 0.05 -var strain_max 0.05 -var drop 0"
+      cmd="lmp -in triaxial.in -var data cubef.data $pargs -var pconf ${p}e6 -var rate 0.05 -var strain_max 0.05 -var drop 0"
     fi
     awk -v p="$p" -v q="$q" -v e="$e" -v fc="$fc" -v k="$k" -v c="$cmd" 'BEGIN {
       s3 = p * 1e6; r = fc + (k - 1) * s3
