@@ -1193,5 +1193,5 @@ TEST_F(BondMohrTest, ComputeBrokenBadInput)
   command("bond_style zero");
   command("bond_coeff *");
   command("compute nb all bpm/mohr/broken");
-  TEST_FAILURE("requires bond_style bpm/mohr, not zero", command("run 0"));
+  TEST_FAILURE("requires bond_style bpm/mohr or bpm/mohr/omp, not zero", command("run 0"));
 }
