@@ -8,13 +8,10 @@
 
 #include "mohr_common.h"
 
-
 #include "bond.h"
 #include "error.h"
 #include "force.h"
 #include "update.h"
-
-#include <cstring>
 
 using namespace LAMMPS_NS;
 
