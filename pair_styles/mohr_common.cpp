@@ -52,8 +52,19 @@ const Keyword KEYWORDS[] = {
     {"rolling", 1, "mu_r", Scope::PAIR,
      [](LAMMPS *lmp, const char *cmd, char **v, CoeffArgs &c) {
        c.rolling = number(lmp, v[0]);
+       c.rolling_keywords++;
        if (!(c.rolling >= 0.0) || !std::isfinite(c.rolling))
          lmp->error->all(FLERR, "Illegal {}: rolling friction mu_r = {} must be >= 0", cmd, c.rolling);
+     }},
+    {"rollspring", 2, "mu_r eta_r", Scope::PAIR,
+     [](LAMMPS *lmp, const char *cmd, char **v, CoeffArgs &c) {
+       c.rolling = number(lmp, v[0]);
+       c.roll_eta = number(lmp, v[1]);
+       c.rolling_keywords++;
+       if (!(c.rolling > 0.0) || !std::isfinite(c.rolling))
+         lmp->error->all(FLERR, "Illegal {}: rollspring mu_r = {} must be > 0", cmd, c.rolling);
+       if (!(c.roll_eta >= 0.0 && c.roll_eta <= 1.0))
+         lmp->error->all(FLERR, "Illegal {}: rollspring damping ratio eta_r = {} must lie in [0, 1]", cmd, c.roll_eta);
      }},
     {"crush", 2, "sigma_c lock", Scope::PAIR,
      [](LAMMPS *lmp, const char *cmd, char **v, CoeffArgs &c) {
@@ -150,6 +161,9 @@ MohrCommon::CoeffArgs MohrCommon::parse_coeff(LAMMPS *lmp, const char *cmd, int 
     k->read(lmp, cmd, &arg[iarg + 1], c);
     iarg += 1 + k->nvalues;
   }
+  if (c.rolling_keywords > 1)
+    error->all(FLERR, "Illegal {}: rolling and rollspring are two laws of one rolling resistance: give one of them",
+               cmd);
   if (c.gmax_shear > 0.0 && !(c.tau > 0.0))
     error->all(FLERR, "Illegal {}: shearcap {} needs rate tau gmax with tau > 0 (it caps the rate law's shear overstress)",
                cmd, c.gmax_shear);

@@ -25,7 +25,9 @@ struct CoeffArgs {
   double val[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   double beta_n = 0.0, beta_t = 0.0;
   double friction = -1.0;    // `friction mu_c` (pair only); < 0: not given
-  double rolling = 0.0;      // `rolling mu_r` (pair only): rolling friction coefficient; 0: none
+  double rolling = 0.0;      // `rolling mu_r` or `rollspring mu_r eta_r` (pair only): rolling friction; 0: none
+  double roll_eta = -1.0;    // `rollspring mu_r eta_r`: the rolling spring's damping ratio; < 0: `rolling` (model A)
+  int rolling_keywords = 0;  // how many of `rolling`, `rollspring` were given (at most one)
   double crush = 0.0;        // `crush sigma_c lock` (pair only): crushing strength; 0: elastic contact
   double lock = 0.0;         // largest plastic overlap, a fraction of the smaller radius
   double harden = 0.0;       // `harden h` (pair only, with crush): the yield force rises to (1 + h) F_c at the lock
@@ -39,7 +41,8 @@ struct CoeffArgs {
 };
 
 // Parse arg[0] = micro|macro, arg[1..nvalues], then optional `damp bn bt`,
-// where allow_friction is true `friction mu_c`, `rolling mu_r`, `crush sigma_c lock`, `harden h`, `confine k`
+// where allow_friction is true `friction mu_c`, `rolling mu_r` or `rollspring mu_r eta_r`,
+// `crush sigma_c lock`, `harden h`, `confine k`
 // and `crushsize d0 m`, where allow_rate is true
 // `rate tau gmax`, `shearcap gs` and `soften Gf` (the bond-only failure keywords).
 // `cmd` names the command in error messages (e.g. "bond_coeff bpm/mohr").

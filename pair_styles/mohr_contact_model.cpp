@@ -26,7 +26,8 @@ using MohrCommon::MICRO;
 MohrContactModel::MohrContactModel(LAMMPS *lmp) :
     Pointers(lmp), pmode(nullptr), pkn(nullptr), pks(nullptr), pmup(nullptr), pE(nullptr),
     pnu(nullptr), pmu(nullptr), pbn(nullptr), pbt(nullptr), pmur(nullptr), pcrush(nullptr),
-    plock(nullptr), pharden(nullptr), pconfine(nullptr), pcrushd0(nullptr), pcrushm(nullptr), any_confine(false)
+    plock(nullptr), pharden(nullptr), pconfine(nullptr), pcrushd0(nullptr), pcrushm(nullptr), prollspring(nullptr),
+    prolleta(nullptr), any_confine(false), any_rollspring(false)
 {
 }
 
@@ -42,12 +43,13 @@ MohrContactModel::~MohrContactModel()
 
 std::array<double ***, MohrContactModel::NARRAYS> MohrContactModel::arrays()
 {
-  return {&pkn, &pks, &pmup, &pE, &pnu, &pmu, &pbn, &pbt, &pmur, &pcrush, &plock, &pharden, &pconfine, &pcrushd0, &pcrushm};
+  return {&pkn, &pks, &pmup, &pE, &pnu, &pmu, &pbn, &pbt, &pmur, &pcrush, &plock, &pharden, &pconfine, &pcrushd0, &pcrushm,
+          &prollspring, &prolleta};
 }
 
 std::array<double **, MohrContactModel::NARRAYS> MohrContactModel::record() const
 {
-  return {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur, pcrush, plock, pharden, pconfine, pcrushd0, pcrushm};
+  return {pkn, pks, pmup, pE, pnu, pmu, pbn, pbt, pmur, pcrush, plock, pharden, pconfine, pcrushd0, pcrushm, prollspring, prolleta};
 }
 
 void MohrContactModel::allocate()
@@ -62,7 +64,7 @@ void MohrContactModel::allocate()
       pmode[i][j] = MICRO;
       for (double ***a : arrays()) (*a)[i][j] = 0.0;
     }
-  any_confine = false;
+  any_confine = any_rollspring = false;
 }
 
 void MohrContactModel::destroy()
@@ -109,6 +111,7 @@ MohrContactCoeffs MohrContactModel::convert(const MohrCommon::CoeffArgs &c) cons
   k.beta_n = c.beta_n;
   k.beta_t = c.beta_t;
   k.mu_r = c.rolling;
+  k.roll_eta = c.roll_eta;
   k.crush = c.crush;
   k.lock = c.lock;
   k.harden = c.harden;
@@ -138,19 +141,31 @@ void MohrContactModel::set_coeff(int i, int j, const MohrContactCoeffs &k)
     pconfine[a][b] = k.confine;
     pcrushd0[a][b] = k.crush_d0;
     pcrushm[a][b] = k.crush_m;
+    prollspring[a][b] = (k.roll_eta >= 0.0 && k.mu_r > 0.0) ? 1.0 : 0.0;
+    prolleta[a][b] = MAX(0.0, k.roll_eta);
   }
-  any_confine = false;
+  find_switches();
+}
+
+// the laws some type pair uses: confinement (the pair keeps the spheres'
+// p), a rolling spring (the contact keeps MAXHISTORY values)
+void MohrContactModel::find_switches()
+{
+  any_confine = any_rollspring = false;
   for (int a = 1; a <= atom->ntypes; a++)
-    for (int b = 1; b <= atom->ntypes; b++)
+    for (int b = 1; b <= atom->ntypes; b++) {
       if (pconfine[a][b] > 0.0) any_confine = true;
+      if (prollspring[a][b] > 0.0) any_rollspring = true;
+    }
 }
 
 /* ----------------------------------------------------------------------
    restart record of type pair i-j (after the pair's setflag): the mode,
    then Kn, Ks, mu_p, E, nu, mu, beta_n, beta_t, mu_r, crush, lock, harden,
-   confine, crush_d0, crush_m; the pair's restart marker tells the layout:
-   1 (before confine) has neither confine nor the crush size effect, 2
-   (before crushsize) no size effect, read as 0 (none)
+   confine, crush_d0, crush_m, the rolling spring's switch and eta_r; the
+   pair's restart marker tells the layout: 1 (before confine) has neither
+   confine nor what follows it, 2 (before crushsize) no size effect, 3
+   (before rollspring) no rolling spring, each read as 0 (none)
 ------------------------------------------------------------------------- */
 
 void MohrContactModel::write_restart(FILE *fp, int i, int j) const
@@ -166,7 +181,8 @@ void MohrContactModel::read_restart(FILE *fp, int i, int j, int layout)
   MPI_Bcast(&pmode[i][j], 1, MPI_INT, 0, world);
   pmode[j][i] = pmode[i][j];
   for (double **a : record()) {
-    const bool absent = (a == pconfine && layout < 2) || ((a == pcrushd0 || a == pcrushm) && layout < 3);
+    const bool absent = (a == pconfine && layout < 2) || ((a == pcrushd0 || a == pcrushm) && layout < 3) ||
+        ((a == prollspring || a == prolleta) && layout < 4);
     if (absent) {
       a[i][j] = a[j][i] = 0.0;
       continue;
@@ -176,6 +192,7 @@ void MohrContactModel::read_restart(FILE *fp, int i, int j, int layout)
     a[j][i] = a[i][j];
   }
   if (pconfine[i][j] > 0.0) any_confine = true;
+  if (prollspring[i][j] > 0.0) any_rollspring = true;
 }
 
 /* ----------------------------------------------------------------------
@@ -190,6 +207,7 @@ void *MohrContactModel::extract(const char *name, int &dim) const
   if (strcmp(name, "ks") == 0) return (void *) pks;
   if (strcmp(name, "mu_p") == 0) return (void *) pmup;
   if (strcmp(name, "mu_r") == 0) return (void *) pmur;
+  if (strcmp(name, "roll_eta") == 0) return (void *) prolleta;
   if (strcmp(name, "crush") == 0) return (void *) pcrush;
   if (strcmp(name, "lock") == 0) return (void *) plock;
   if (strcmp(name, "harden") == 0) return (void *) pharden;

@@ -12,6 +12,8 @@
      Coulomb    |Fs| <= mu_p Fn                                         (6)
      damping    -2 beta sqrt(K m_eff) v, normal and tangential
      rolling    M = min(mu_r R* Fn, I* |w_r| / dt) against w_r    (Ai et al. 2011, model A)
+     rollspring M_k += -k_r w_r dt, |M_k| <= mu_r R* Fn, k_r = 2.25 Kn mu_r^2 R*^2,
+                damping -eta_r 2 sqrt(I_r k_r) w_r below the limit     (Ai et al. 2011, model C)
      macro      Kn = kn1 d, Ks = ks1 d (7, 8), mu_p of Eq. (11),
                 F_c = sigma_c d^2 (the d^2 of Eq. 10), d = R_i + R_j
      size       F_c x (d / d0)^-m: smaller grains crush at a higher stress (crushsize)
@@ -48,7 +50,8 @@ struct MohrContact {
   double mi = 0.0, mj = 0.0;                    // masses
   bool frozen_i = false, frozen_j = false;      // held by fix freeze: infinitely heavy for the damping
   double pconf = 0.0;        // the pair's confinement p [Pa]: the mean of the spheres' particle stresses
-  double *hist = nullptr;    // MohrContactModel::NHISTORY values: shear spring Xs (3), delta_p
+  double *hist = nullptr;    // MohrContactModel::nhistory() values: shear spring Xs (3), delta_p,
+                             // [the rolling spring's torque on i M_k (3)]
   bool update = true;        // advance the history (not in the setup step, not in single())
   double dt = 0.0;           // time step: the shear increment, the rolling cap
 };
@@ -76,6 +79,7 @@ struct MohrContactCoeffs {
   double E = 0.0, nu = 0.0, mu = 0.0;      // macro inputs (0 in micro form)
   double beta_n = 0.0, beta_t = 0.0;       // damping ratios
   double mu_r = 0.0;                       // rolling friction (0: none)
+  double roll_eta = -1.0;                  // rollspring's damping ratio eta_r (< 0: model A, `rolling`)
   double crush = 0.0, lock = 0.0;          // crushing force [N] / strength [Pa] (0: elastic), lock
   double harden = 0.0;                     // crush hardening h
   double confine = 0.0;                    // crush confinement k: + k p d^2 on the yield force
@@ -85,6 +89,7 @@ struct MohrContactCoeffs {
 class MohrContactModel : protected Pointers {
  public:
   static constexpr int NHISTORY = 4;    // per contact: shear spring Xs (3), plastic overlap delta_p
+  static constexpr int MAXHISTORY = 7;  // ... and the rolling spring's torque M_k (3) where one is set
 
   explicit MohrContactModel(class LAMMPS *);
   ~MohrContactModel() override;
@@ -98,7 +103,7 @@ class MohrContactModel : protected Pointers {
   void set_coeff(int i, int j, const MohrContactCoeffs &k);           // both orders
   void write_restart(FILE *fp, int i, int j) const;
   // rank 0 reads, all get it, both orders; layout 1 (no confine), 2 (no crushsize) or 3 (this build's)
-  void read_restart(FILE *fp, int i, int j, int layout);
+  void read_restart(FILE *fp, int i, int j, int layout);    // ... 4: no rollspring
   void *extract(const char *name, int &dim) const;          // "kn", ..., "mode": dim 2
 
   // the per-type-pair size scaling, the one place it is written
@@ -119,8 +124,11 @@ class MohrContactModel : protected Pointers {
   bool rolling_torque(const MohrContact &c, double fn, double roll[3]) const;
   bool confined() const { return any_confine; }    // a type pair's crushing rises with p (confine k > 0)
   bool damped(int itype, int jtype) const { return pbn[itype][jtype] > 0.0 || pbt[itype][jtype] > 0.0; }
+  // values a contact keeps: NHISTORY, MAXHISTORY where a type pair has a rolling spring
+  int nhistory() const { return any_rollspring ? MAXHISTORY : NHISTORY; }
+  bool rolling_spring(MohrContact &c, double kn, double fn, double roll[3], double &energy) const;
   static double effective_mass(const MohrContact &c);
-  static void transfer_history(const double *source, double *target);
+  static void transfer_history(const double *source, double *target, int n);
 
  private:
   int **pmode;                    // MohrCommon::MICRO or MACRO
@@ -128,14 +136,18 @@ class MohrContactModel : protected Pointers {
   double **pE, **pnu, **pmu;      // macro inputs (restart)
   double **pbn, **pbt;            // damping ratios
   double **pmur;                  // rolling friction coefficient mu_r (0: none)
+  double **prollspring;           // 1: mu_r is rollspring's (model C), 0: rolling's (model A)
+  double **prolleta;              // rollspring's damping ratio eta_r
   double **pcrush;                // crushing force [N] (MICRO) or strength [Pa] (MACRO); 0: elastic
   double **plock;                 // largest plastic overlap / smaller radius
   double **pharden;               // crush hardening h: the yield force is (1 + h) F_c at the lock
   double **pconfine;              // crush confinement k: the yield force rises by k p d^2
   double **pcrushd0, **pcrushm;   // crush size effect: F_c = sigma_c (d / d0)^-m d^2 (d0 0: none)
   bool any_confine;               // some type pair has k > 0: the pair keeps the spheres' p
+  bool any_rollspring;            // some type pair has a rolling spring: nhistory() MAXHISTORY
 
-  static constexpr int NARRAYS = 15;    // the double arrays above, pkn ... pcrushm
+  static constexpr int NARRAYS = 17;    // the double arrays above, pkn ... pcrushm, prollspring, prolleta
+  void find_switches();                 // any_confine, any_rollspring from the arrays
   std::array<double ***, NARRAYS> arrays();
   std::array<double **, NARRAYS> record() const;
   void destroy();
@@ -294,6 +306,61 @@ inline bool MohrContactModel::rolling_torque(const MohrContact &c, double fn, do
 }
 
 /* ----------------------------------------------------------------------
+   rolling resistance as an elastic-plastic spring-dashpot (Ai et al. 2011,
+   Powder Technol. 206, 269, model C; the stiffness of Iwashita & Oda 1998,
+   J. Eng. Mech. 124, 285, as Ai et al. take it): the spring torque on i,
+   M_k in hist[4..6], is turned with the contact plane as the shear spring
+   is (MohrCommon::update_shear) and advanced by -k_r w_r dt,
+     k_r = 2.25 Kn mu_r^2 R*^2,  |M_k| <= M_m = mu_r R* Fn  (Fn undamped),
+   reset to M_m when it would exceed it (rolling slip); below M_m a dashpot
+   -eta_r 2 sqrt(I_r k_r) w_r, I_r = 1 / (1 / (1.4 m_i R_i^2) + 1 / (1.4
+   m_j R_j^2)) (I + m R^2 of a solid sphere about its contact point), is
+   added, at M_m none (Ai et al.'s f = 0). The torque on i is M_k + M_d, so
+   roll = -(M_k + M_d); energy: |M_k|^2 / (2 k_r). Unlike model A it holds a
+   static rolling moment (a heap, a stress path at rest).
+------------------------------------------------------------------------- */
+
+inline bool MohrContactModel::rolling_spring(MohrContact &c, double kn, double fn, double roll[3],
+                                             double &energy) const
+{
+  energy = 0.0;
+  const double mur = pmur[c.itype][c.jtype];
+  const double *n = c.n;
+  double wr[3];
+  for (int k = 0; k < 3; k++) wr[k] = c.wi[k] - c.wj[k];
+  const double wn = wr[0] * n[0] + wr[1] * n[1] + wr[2] * n[2];
+  for (int k = 0; k < 3; k++) wr[k] -= wn * n[k];
+
+  const double rstar = c.radi * c.radj / (c.radi + c.radj);
+  const double kr = 2.25 * kn * mur * mur * rstar * rstar;
+  double mk[3] = {c.hist[4], c.hist[5], c.hist[6]};
+  const double rate[3] = {-kr * wr[0], -kr * wr[1], -kr * wr[2]};
+  // in setup and single() the stored torque is only turned into the plane
+  MohrCommon::update_shear(mk, n, rate, c.update ? c.dt : 0.0);
+
+  const double mmax = mur * rstar * fn;
+  const double mmag = std::sqrt(mk[0] * mk[0] + mk[1] * mk[1] + mk[2] * mk[2]);
+  const bool slipping = mmag > mmax;
+  if (slipping) {
+    const double scale = (mmag > 0.0) ? mmax / mmag : 0.0;
+    for (double &m : mk) m *= scale;
+  }
+  if (c.update)
+    for (int k = 0; k < 3; k++) c.hist[4 + k] = mk[k];
+  double cr = 0.0;
+  const double eta = prolleta[c.itype][c.jtype];
+  if (!slipping && eta > 0.0) {
+    constexpr double ICONTACT = 1.4;    // I + m R^2 = 1.4 m R^2: a solid sphere about its contact point
+    const double ii = ICONTACT * c.mi * c.radi * c.radi, ij = ICONTACT * c.mj * c.radj * c.radj;
+    const double ir = c.frozen_j ? ii : (c.frozen_i ? ij : ii * ij / (ii + ij));
+    cr = eta * 2.0 * std::sqrt(ir * kr);
+  }
+  for (int k = 0; k < 3; k++) roll[k] = -(mk[k] - cr * wr[k]);
+  energy = (kr > 0.0) ? 0.5 * (mk[0] * mk[0] + mk[1] * mk[1] + mk[2] * mk[2]) / kr : 0.0;
+  return roll[0] != 0.0 || roll[1] != 0.0 || roll[2] != 0.0;
+}
+
+/* ----------------------------------------------------------------------
    one step of a touching pair (pair compute()): the normal force with
    crushing, the shear spring advanced and held within Eq. (6), damping,
    the torques of the tangential force about each centre (lever arms to
@@ -326,8 +393,12 @@ inline void MohrContactModel::contact_force(MohrContact &c, MohrContactForce &ou
     out.tq_i[m] = -a1 * t[m];
     out.tq_j[m] = -a2 * t[m];
   }
-  out.rolling = rolling_torque(c, fn, out.roll);
-  out.energy = 0.5 * k.kn * delastic * delastic + 0.5 * k.ks * smag * smag;
+  double eroll = 0.0;
+  if (prollspring[c.itype][c.jtype] > 0.0)
+    out.rolling = rolling_spring(c, k.kn, fn, out.roll, eroll);
+  else
+    out.rolling = rolling_torque(c, fn, out.roll);
+  out.energy = 0.5 * k.kn * delastic * delastic + 0.5 * k.ks * smag * smag + eroll;
 }
 
 /* ----------------------------------------------------------------------
@@ -364,17 +435,21 @@ inline void MohrContactModel::stored_force(MohrContact &c, MohrContactForce &out
   }
   for (int m = 0; m < 3; m++) out.f[m] = out.fn * c.n[m] + out.ft[m];
   const double smag_c = MIN(smag, (k.ks > 0.0) ? fslim / k.ks : 0.0);
-  out.energy = 0.5 * k.kn * delastic * delastic + 0.5 * k.ks * smag_c * smag_c;
+  double eroll = 0.0, roll[3];
+  if (prollspring[c.itype][c.jtype] > 0.0) rolling_spring(c, k.kn, fn, roll, eroll);
+  out.energy = 0.5 * k.kn * delastic * delastic + 0.5 * k.ks * smag_c * smag_c + eroll;
 }
 
-// the history of pair i-j handed to j-i (newton off, ghost partners): the
-// shear spring changes sign with the normal, the plastic overlap does not
-inline void MohrContactModel::transfer_history(const double *source, double *target)
+// the history of pair i-j handed to j-i (newton off, ghost partners), n
+// values: the shear spring changes sign with the normal, the plastic
+// overlap does not, the rolling spring's torque on i is minus that on j
+inline void MohrContactModel::transfer_history(const double *source, double *target, int n)
 {
   target[0] = -source[0];
   target[1] = -source[1];
   target[2] = -source[2];
   target[3] = source[3];
+  for (int k = NHISTORY; k < n; k++) target[k] = -source[k];
 }
 
 }    // namespace LAMMPS_NS

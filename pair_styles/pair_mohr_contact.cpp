@@ -40,7 +40,8 @@ PairMohrContact::PairMohrContact(LAMMPS *lmp) :
     PairGranHookeHistory(lmp), model(new MohrContactModel(lmp)), pacc(nullptr),
     pnext(nullptr), pused_vec(nullptr), nmax_acc(0), inext(-1), iused(-1), summing(false), bond_closes(false)
 {
-  // contact history: the shear spring (3) and the plastic overlap delta_p (1);
+  // contact history: the shear spring (3) and the plastic overlap delta_p (1),
+  // and the rolling spring's torque (3) where pair_coeff sets one (init_style);
   // on a transfer to the partner the shear changes sign, delta_p does not
   size_history = MohrContactModel::NHISTORY;
   nondefault_history_transfer = 1;
@@ -134,7 +135,7 @@ void PairMohrContact::compute(int eflag, int vflag)
       if (factor_lj == 0.0) continue;
 
       double del[3];
-      double *shear = &allshear[MohrContactModel::NHISTORY * jj];
+      double *shear = &allshear[size_history * jj];
       if (!contact_pair(i, j, touch[jj], shear, pused, c, out, del)) continue;
 
       // j gets the opposite force and rolling torque, and its own sliding torque
@@ -168,7 +169,7 @@ bool PairMohrContact::contact_pair(int i, int j, int &touch, double *shear, cons
   const double radsum = radius[i] + radius[j];
   if (rsq >= radsum * radsum) {
     touch = 0;
-    for (int k = 0; k < MohrContactModel::NHISTORY; k++) shear[k] = 0.0;
+    for (int k = 0; k < size_history; k++) shear[k] = 0.0;
     return false;
   }
   fill_contact(i, j, c);
@@ -425,6 +426,15 @@ void PairMohrContact::init_style()
   // omp` (the base class would ask for its suffixed variant): LAMMPS's
   // FixNeighHistoryOMP ignores nondefault_history_transfer and would hand
   // the partner a negated plastic overlap
+  // the history's size is fixed when its fix is made (the first run): a
+  // rolling spring set later finds no room for its moment
+  const int nhist = model->nhistory();
+  if (fix_history && fix_history->get_dnum() < nhist)
+    error->all(FLERR,
+               "Pair mohr/contact: the contact history holds {} values a contact and pair_coeff now asks for {}: "
+               "set rollspring before the first run (or after clear)",
+               fix_history->get_dnum(), nhist);
+  size_history = fix_history ? fix_history->get_dnum() : nhist;
   if (history && !fix_history) {
     const auto cmd = fmt::format("NEIGH_HISTORY_HH{} all NEIGH_HISTORY {}", instance_me, size_history);
     fix_history = dynamic_cast<FixNeighHistory *>(
@@ -458,10 +468,11 @@ void PairMohrContact::write_restart_settings(FILE *) {}
 void PairMohrContact::read_restart_settings(FILE *) {}
 
 // the restart record starts with a layout marker (negative: a setflag is
-// 0 or 1), then per type pair its setflag and the model's record: -3 this
-// build's, -2 without the crush size effect (crushsize, read as none), and
-// a file without the marker holds records without confine either (read as 0)
-static constexpr int RESTART_LAYOUT = -3;
+// 0 or 1), then per type pair its setflag and the model's record: -4 this
+// build's, -3 without the rolling spring, -2 without the crush size effect
+// either (read as none), and a file without the marker holds records
+// without confine either (read as 0)
+static constexpr int RESTART_LAYOUT = -4;
 
 void PairMohrContact::write_restart(FILE *fp)
 {
@@ -480,7 +491,7 @@ void PairMohrContact::read_restart(FILE *fp)
   int first = 0;
   if (comm->me == 0) utils::sfread(FLERR, &first, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(&first, 1, MPI_INT, 0, world);
-  if (first < 0 && first != RESTART_LAYOUT && first != -2)
+  if (first < 0 && first != RESTART_LAYOUT && first != -3 && first != -2)
     error->all(FLERR, "Pair mohr/contact: restart file of an unknown layout {} (this build writes {})", first,
                RESTART_LAYOUT);
   const int layout = (first < 0) ? -first : 1;    // 1: no marker, the record before confine
@@ -503,12 +514,12 @@ void PairMohrContact::read_restart(FILE *fp)
 
 void PairMohrContact::transfer_history(double *source, double *target, int, int)
 {
-  MohrContactModel::transfer_history(source, target);
+  MohrContactModel::transfer_history(source, target, size_history);
 }
 
 /* ----------------------------------------------------------------------
    the contact history of pair i-j, oriented as seen from i, copied into
-   out[MohrContactModel::NHISTORY]: looked up in i's neighbor list of this
+   out[size_history]: looked up in i's neighbor list of this
    pair, else in j's (owned j) and handed over by transfer_history; nullptr
    when the pair has none (a new contact). The entries are masked with NEIGHMASK: a pair of
    special weight other than 0 or 1 carries special bits (BPM bond styles
@@ -527,9 +538,9 @@ double *PairMohrContact::find_history(int i, int j, double *out)
     double *hist = fix_history->firstvalue[a];
     for (int jj = 0; jj < jnum; jj++) {
       if ((jlist[jj] & NEIGHMASK) != b) continue;
-      double *src = &hist[MohrContactModel::NHISTORY * jj];
+      double *src = &hist[size_history * jj];
       if (pass == 0)
-        for (int k = 0; k < MohrContactModel::NHISTORY; k++) out[k] = src[k];
+        for (int k = 0; k < size_history; k++) out[k] = src[k];
       else
         transfer_history(src, out, j, i);
       return out;
@@ -556,7 +567,7 @@ double PairMohrContact::single(int i, int j, int itype, int jtype, double rsq, d
   const double radsum = atom->radius[i] + atom->radius[j];
   if (rsq >= radsum * radsum) return 0.0;
 
-  double hist[MohrContactModel::NHISTORY] = {0.0, 0.0, 0.0, 0.0};
+  double hist[MohrContactModel::MAXHISTORY] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   find_history(i, j, hist);
   MohrContact c;
   fill_contact(i, j, c);

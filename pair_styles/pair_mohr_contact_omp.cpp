@@ -103,7 +103,7 @@ void PairMohrContactOMP::eval(int iifrom, int iito, ThrData *thr, const double *
       if (factor_lj == 0.0) continue;    // bonded pair: the bond style acts
 
       double del[3];
-      double *shear = &allshear[MohrContactModel::NHISTORY * jj];
+      double *shear = &allshear[size_history * jj];
       if (!contact_pair(i, j, touch[jj], shear, pused, c, out, del)) continue;
       const bool jtoo = newton_pair || j < nlocal;
       if (pused) add_confinement(i, j, jtoo, c.r, out.fn, true);

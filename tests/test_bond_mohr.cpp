@@ -5,6 +5,8 @@
 #include "../pair_styles/mohr_contact_model.h"
 
 #include "domain.h"
+#include "fix_neigh_history.h"
+#include "modify.h"
 
 #include <algorithm>
 #include <cmath>
@@ -445,6 +447,98 @@ TEST_F(BondMohrTest, RollingFrictionBringsSpinToRest)
   }
 }
 
+// pair_coeff ... rollspring mu_r eta_r (Ai et al. 2011, model C): two equal
+// unbonded spheres of diameter D overlapping by c along x, no shear spring
+// (Ks 0), atom 1 spinning at w about z, one-step runs without an integrator
+// (each advances the history once). By hand, R* = D / 4, k_r = 2.25 Kn mu_r^2
+// R*^2, I_r = 1.4 m R^2 / 2, the dashpot eta_r 2 sqrt(I_r k_r): after n steps
+// the spring torque on 1 is M_k = -n k_r w dt, the torque on 1 M_k - C_r w,
+// on 2 its opposite; at rest the spring keeps its moment (model A has none);
+// it stops at mu_r R* Kn c without the dashpot; energy 0.5 Kn c^2 + M_k^2 / 2 k_r
+TEST_F(BondMohrTest, RollingSpringTorqueByHand)
+{
+  const double c = 1e-6, dt = 1e-6, mur = 0.3, eta = 0.2, rho = 2380;
+  commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off",
+            "comm_modify vel yes", "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1", "create_box 1 box",
+            "create_atoms 1 single 0 0 0", "create_atoms 1 single " + fmtd(D - c) + " 0 0",
+            "set type 1 diameter " + fmtd(D), "set type 1 density " + fmtd(rho), "pair_style mohr/contact",
+            "pair_coeff * * micro " + fmtd(KN) + " 0 " + fmtd(MUP) + " rollspring " + fmtd(mur) + " " +
+                fmtd(eta),
+            "timestep " + fmtd(dt)});
+  const double r = D / 2, rstar = r / 2, m = rho * M_PI / 6 * D * D * D;
+  const double kr = 2.25 * KN * mur * mur * rstar * rstar, ir = 0.5 * 1.4 * m * r * r;
+  const double cr = eta * 2.0 * std::sqrt(ir * kr), mcap = mur * rstar * KN * c;
+  const double w = 0.1 * mcap / (kr * dt);    // a tenth of the limit a step
+  auto torque_z = [&](int tag) { return lmp->atom->torque[local(tag)][2]; };
+  command("set atom 1 omega 0 0 " + fmtd(w));
+  command("run 1 post no");
+  EXPECT_NEAR(torque_z(1), -kr * w * dt - cr * w, 1e-9 * mcap);
+  EXPECT_NEAR(torque_z(2), kr * w * dt + cr * w, 1e-9 * mcap);
+  command("run 1 post no");
+  EXPECT_NEAR(torque_z(1), -2 * kr * w * dt - cr * w, 1e-9 * mcap) << "the spring accumulates";
+  command("set atom 1 omega 0 0 0");
+  command("run 1 post no");
+  const double mk = -2 * kr * w * dt;
+  EXPECT_NEAR(torque_z(1), mk, 1e-9 * mcap) << "at rest the spring holds its moment";
+  EXPECT_NEAR(torque_z(2), -mk, 1e-9 * mcap);
+  EXPECT_NEAR(lmp->force->pair->eng_vdwl, 0.5 * KN * c * c + 0.5 * mk * mk / kr, 1e-9 * KN * c * c);
+  // ten times the limit's rate: held at mu_r R* Kn c, no dashpot
+  command("set atom 1 omega 0 0 " + fmtd(100 * w));
+  command("run 1 post no");
+  EXPECT_NEAR(torque_z(1), -mcap, 1e-9 * mcap);
+  // the spring turns with the contact plane: a moment about the normal is not kept
+  command("set atom 1 omega 0 0 0");
+  // the history (the spring's moment) and eta_r survive a restart file
+  const std::string rfile = "rollspring_" + std::to_string(::getpid()) + ".restart";
+  commands({"write_restart " + rfile, "clear", "read_restart " + rfile});
+  std::remove(rfile.c_str());
+  auto *pe = static_cast<double **>(lmp->force->pair->extract("roll_eta", dim));
+  ASSERT_NE(pe, nullptr);
+  EXPECT_DOUBLE_EQ(pe[1][1], eta);
+  command("run 0 post no");
+  EXPECT_NEAR(torque_z(1), -mcap, 1e-9 * mcap) << "after read_restart";
+  // the partner's copy: the shear and the spring's moment change sign, delta_p not
+  double src[7] = {1, 2, 3, 4, 5, 6, 7}, dst[7] = {0, 0, 0, 0, 0, 0, 0};
+  lmp->force->pair->transfer_history(src, dst, 1, 1);
+  const double want[7] = {-1, -2, -3, 4, -5, -6, -7};
+  for (int k = 0; k < 7; k++) EXPECT_DOUBLE_EQ(dst[k], want[k]) << k;
+  // the history's size is fixed at the first run: C to A keeps it (model A,
+  // no moment at rest), A to C afterwards is refused
+  command("pair_coeff * * micro " + fmtd(KN) + " 0 " + fmtd(MUP) + " rolling " + fmtd(mur));
+  command("run 0 post no");
+  EXPECT_NEAR(torque_z(1), 0.0, 1e-12 * mcap) << "model A: no moment at rest";
+  commands({"clear", "units si", "atom_style bpm/sphere", "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1",
+            "create_box 1 box", "comm_modify vel yes", "create_atoms 1 single 0 0 0",
+            "set type 1 diameter " + fmtd(D), "pair_style mohr/contact",
+            "pair_coeff * * micro " + fmtd(KN) + " 0 " + fmtd(MUP) + " rolling " + fmtd(mur), "run 0 post no",
+            "pair_coeff * * micro " + fmtd(KN) + " 0 " + fmtd(MUP) + " rollspring " + fmtd(mur) + " 0.1"});
+  TEST_FAILURE("holds 4 values a contact and pair_coeff now asks for 7", command("run 0 post no"));
+}
+
+// a fast-spinning sphere touching a free one: the rolling spring slips at
+// its limit (k_r 192 N m/rad reaches it in one step at 5000 rad/s), then the
+// relative rolling rings (period 2 pi sqrt(I / 2 k_r), 36 us) and the
+// dashpot takes it out; the torque pair keeps the total
+// spin (equal spheres) and the spring ends unloaded (no torque left)
+TEST_F(BondMohrTest, RollingSpringBringsSpinToRest)
+{
+  const double c = 1e-6, dt = 1e-7, mur = 0.3;
+  commands({"units si", "atom_style bpm/sphere", "boundary f f f", "newton on off", "comm_modify vel yes",
+            "region box block -0.1 0.1 -0.1 0.1 -0.1 0.1", "create_box 1 box", "create_atoms 1 single 0 0 0",
+            "create_atoms 1 single " + fmtd(D - c) + " 0 0", "set type 1 diameter " + fmtd(D),
+            "set type 1 density 2380", "pair_style mohr/contact",
+            "pair_coeff * * micro " + fmtd(KN) + " 0 " + fmtd(MUP) + " rollspring " + fmtd(mur) + " 0.3",
+            "fix hold all setforce 0 0 0", "fix integ all nve/sphere", "velocity all set 0 0 0",
+            "set atom 2 omega 0 0 5000", "timestep " + fmtd(dt), "run 20 post no"});
+  const double mcap = mur * (D / 4) * KN * c;
+  EXPECT_NEAR(std::fabs(lmp->atom->torque[local(2)][2]), mcap, 1e-9 * mcap) << "slipping at the limit";
+  command("run 100000 post no");
+  const double w2 = lmp->atom->omega[local(2)][2], w1 = lmp->atom->omega[local(1)][2];
+  EXPECT_NEAR(w2 - w1, 0.0, 1e-6) << "the relative rolling stops";
+  EXPECT_NEAR(w1 + w2, 5000.0, 1e-8) << "the torque pair keeps the total spin";
+  EXPECT_NEAR(lmp->atom->torque[local(2)][2], 0.0, 1e-3 * mcap);
+}
+
 // pair_coeff ... crush F_c lock: two unbonded spheres of diameter D along x,
 // atom 2 displaced by hand between one-step runs (no integrator): the
 // elastic-perfectly plastic normal law of pair_mohr_contact.cpp's header,
@@ -621,6 +715,29 @@ TEST_F(BondMohrTest, Layout2RestartReadsWithoutCrushSize)
   EXPECT_DOUBLE_EQ(coeff("crush_m"), 0.0);
 }
 
+// a restart file of layout -3 (crushsize, no rollspring; written by
+// tests/fixtures/restart/make_layout3.in after one step of two touching
+// spheres): read with model A's rolling friction, no rolling spring, and
+// the contact history of 4 values a contact it was written with
+TEST_F(BondMohrTest, Layout3RestartReadsWithoutRollSpring)
+{
+  command(std::string("read_restart ") + FIXTURES + "/restart/mohr_contact_layout3.restart");
+  auto coeff = [&](const char *name) {
+    auto *a = static_cast<double **>(lmp->force->pair->extract(name, dim));
+    EXPECT_NE(a, nullptr) << name;
+    return a ? a[1][1] : -1.0;
+  };
+  EXPECT_DOUBLE_EQ(coeff("mu_r"), 0.3);
+  EXPECT_DOUBLE_EQ(coeff("crush_d0"), 0.01);
+  EXPECT_DOUBLE_EQ(coeff("crush_m"), 0.5);
+  EXPECT_DOUBLE_EQ(coeff("roll_eta"), 0.0);
+  commands({"comm_modify vel yes", "run 1 post no"});
+  auto fixes = lmp->modify->get_fix_by_style("^NEIGH_HISTORY$");
+  ASSERT_EQ(fixes.size(), 1u);
+  EXPECT_EQ(static_cast<LAMMPS_NS::FixNeighHistory *>(fixes[0])->get_dnum(), 4);
+  EXPECT_NEAR(lmp->atom->f[local(1)][0], -50.0, 1e-9 * 50.0) << "the overlap 1e-5 m crushes at F_c = 50 N (d = d0)";
+}
+
 // pair_coeff ... crush F_c lock confine k: the yield force rises with the
 // pair's confinement, F_0 = F_c + k p d^2, p the mean of the two spheres'
 // particle stresses p_i = a Fn / (4 pi R^3) (lever arm a = R - c / 2) of the
@@ -760,7 +877,7 @@ TEST_F(BondMohrTest, UnknownRestartLayoutIsRefused)
   }
   const size_t style = bytes.rfind("mohr/contact");
   ASSERT_NE(style, std::string::npos);
-  const int marker = -3, other = -7;
+  const int marker = -4, other = -7;
   const size_t at = bytes.find(std::string(reinterpret_cast<const char *>(&marker), sizeof(int)), style);
   ASSERT_NE(at, std::string::npos);
   bytes.replace(at, sizeof(int), std::string(reinterpret_cast<const char *>(&other), sizeof(int)));
@@ -769,7 +886,7 @@ TEST_F(BondMohrTest, UnknownRestartLayoutIsRefused)
   std::fwrite(bytes.data(), 1, bytes.size(), fp);
   std::fclose(fp);
   command("clear");
-  TEST_FAILURE("restart file of an unknown layout -7 \\(this build writes -3\\)", command("read_restart " + rfile));
+  TEST_FAILURE("restart file of an unknown layout -7 \\(this build writes -4\\)", command("read_restart " + rfile));
   std::remove(rfile.c_str());
 }
 
@@ -1014,6 +1131,11 @@ TEST_F(BondMohrTest, BadInput)
   TEST_FAILURE("friction needs one value \\(mu_c\\)", command("pair_coeff * * micro 1 1 0.1 friction"));
   TEST_FAILURE("rolling friction mu_r = -0.1 must be >= 0", command("pair_coeff * * micro 1 1 0.1 rolling -0.1"));
   TEST_FAILURE("rolling needs one value \\(mu_r\\)", command("pair_coeff * * micro 1 1 0.1 rolling"));
+  TEST_FAILURE("rollspring mu_r = 0 must be > 0", command("pair_coeff * * micro 1 1 0.1 rollspring 0 0.1"));
+  TEST_FAILURE("rollspring damping ratio eta_r = 1.5 must lie in \\[0, 1\\]",
+               command("pair_coeff * * micro 1 1 0.1 rollspring 0.2 1.5"));
+  TEST_FAILURE("rolling and rollspring are two laws of one rolling resistance",
+               command("pair_coeff * * micro 1 1 0.1 rolling 0.1 rollspring 0.2 0.1"));
   TEST_FAILURE("unknown keyword 'rolling'", command("bond_coeff 1 micro 1 1 1 1 0.1 rolling 0.1"));
   TEST_FAILURE("crush strength sigma_c = 0 must be > 0", command("pair_coeff * * micro 1 1 0.1 crush 0 0.2"));
   TEST_FAILURE("crush lock = 1.5 must lie in \\(0, 1\\]", command("pair_coeff * * macro 30e9 0.15 0.5 crush 1e6 1.5"));

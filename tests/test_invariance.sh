@@ -4,6 +4,7 @@
 # and newton pair on/off; after 200 steps with breakage, positions agree to
 # 1e-6 of the mean diameter and broken-bond counts within 1%; with spins and
 # rolling friction, 2 ranks newton off against 1 rank, and a visible effect;
+# the rolling spring on 1, 2 (newton off) and 4 ranks and 2 threads;
 # the threaded styles (-sf omp -pk omp 2: bond bpm/mohr/omp, pair
 # mohr/contact/omp) on 1 rank and on 2 ranks newton off, to the same limits,
 # and their energy and virial tallies (global and per atom) within 1e-9.
@@ -27,6 +28,14 @@ run 2 off omp2off -sf omp -pk omp 2
 run 1 on spin -var spin 2000
 run 1 on roll -var spin 2000 -var rolling 0.3
 run 2 off roll2off -var spin 2000 -var rolling 0.3
+# the rolling spring (pair_coeff ... rollspring 0.3 0.3): its moment is 3
+# more history values a contact (7), migrating with the atoms and handed to
+# the partner with its sign flipped: the same on 1 rank, 2 ranks newton
+# off, 4 ranks newton on and 1 rank x 2 threads, and different from model A
+run 1 on rsp -var spin 2000 -var rolling 0.3 -var rolleta 0.3
+run 2 off rsp2off -var spin 2000 -var rolling 0.3 -var rolleta 0.3
+run 4 on rsp4 -var spin 2000 -var rolling 0.3 -var rolleta 0.3
+run 1 on rspomp -var spin 2000 -var rolling 0.3 -var rolleta 0.3 -sf omp -pk omp 2
 # grain crushing (pair_coeff ... crush 1e5 0.2: F_c = 10 N at d = 1 cm, far
 # below the contacts' forces here): with the plastic overlap in the contact
 # history (4 values that travel with migrating atoms) the same on 1 rank,
@@ -110,8 +119,13 @@ tally() {  # tally <reference tag> <tag>...: energies and virials (global, per-a
 }
 tally ref np2off omp omp2off
 tally conf confomp
+tally rsp rspomp
 same "rolling friction" roll roll2off
 differs "rolling friction vs none" spin roll
+grep -q "^pair_coeff *\\* \\* macro 30e9 0.15 0.5 rollspring 0.3 0.3 *$" log_rsp ||
+  { echo "FAIL: log_rsp has no pair_coeff ... rollspring 0.3 0.3"; status=1; }
+same "rolling spring" rsp rsp2off rsp4 rspomp
+differs "rolling spring vs model A" roll rsp
 keywords log_crush "crush 1e5 0.2"
 same crushing crush crush2off crush4
 differs "crushing vs elastic contacts" ref crush
