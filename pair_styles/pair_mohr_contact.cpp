@@ -96,56 +96,18 @@ void PairMohrContact::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  double **f = atom->f;
-  double **torque = atom->torque;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
-  double *special_lj = force->special_lj;
-
-  const int inum = list->inum;
-  int *ilist = list->ilist;
-  int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  int **firsttouch = fix_history->firstflag;
-  double **firstshear = fix_history->firstvalue;
-
-  MohrContact c;
-  c.update = update->setupflag ? false : true;
-  c.dt = update->dt;
-  MohrContactForce out;
-
   // confinement (pair_coeff ... confine k): the spheres' particle stress of
   // the last step in use, this step's summed into pacc
   const bool confined = model->confined();
   double *pused = nullptr;
   if (confined) pused = confinement_begin();
 
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    int *touch = firsttouch[i];
-    double *allshear = firstshear[i];
-    int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-
-    for (int jj = 0; jj < jnum; jj++) {
-      int j = jlist[jj];
-      const double factor_lj = special_lj[sbmask(j)];
-      j &= NEIGHMASK;
-      // bonded pair: the bond style acts
-      if (factor_lj == 0.0) continue;
-
-      double del[3];
-      double *shear = &allshear[size_history * jj];
-      if (!contact_pair(i, j, touch[jj], shear, pused, c, out, del)) continue;
-
-      // j gets the opposite force and rolling torque, and its own sliding torque
-      const bool jtoo = newton_pair || j < nlocal;
-      if (confined) add_confinement(i, j, jtoo, c.r, out.fn, false);
-      add_contact(i, j, jtoo, out, f, torque);
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, out.energy, 0.0, out.f[0], out.f[1], out.f[2], del[0], del[1], del[2]);
-    }
-  }
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  contact_loop(0, list->inum, pused, false, atom->f, atom->torque,
+               [&](int i, int j, const MohrContactForce &out, const double *del) {
+                 ev_tally_xyz(i, j, nlocal, newton_pair, out.energy, 0.0, out.f[0], out.f[1], out.f[2], del[0],
+                              del[1], del[2]);
+               });
 
   if (confined && !bond_closes) confinement_close();
   if (vflag_fdotr) virial_fdotr_compute();

@@ -13,15 +13,18 @@ PairStyle(mohr/contact,PairMohrContact);
 #ifndef LMP_PAIR_MOHR_CONTACT_H
 #define LMP_PAIR_MOHR_CONTACT_H
 
+#include "mohr_contact_model.h"
 #include "pair_gran_hooke_history.h"
+
+#include "atom.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "neigh_list.h"
+#include "update.h"
 
 #include <string>
 
 namespace LAMMPS_NS {
-
-class MohrContactModel;
-struct MohrContact;
-struct MohrContactForce;
 
 // Reuses the neighbor-list request, contact-history fix (NEIGH_HISTORY),
 // cutoff from the particle radii and freeze handling of gran/hooke/history;
@@ -73,7 +76,16 @@ class PairMohrContact : public PairGranHookeHistory {
   double *confinement_begin();
   double confinement_used(int, int) const;
 
-  // the neighbour loop's parts, shared with pair mohr/contact/omp
+  // the neighbour loop of compute() over ilist[iifrom, iito), shared with
+  // pair mohr/contact/omp (a thread's chunk): each touching unbonded pair's
+  // force and torques into f and torque (the atoms' or a thread's), its a Fn
+  // into the confinement sums where pused is set (atomic where threads share
+  // them), and tally(i, j, out, del) where evflag asks for the energy and virial
+  template <class Tally>
+  void contact_loop(int iifrom, int iito, const double *pused, bool atomic, double **f, double **torque,
+                    Tally &&tally);
+
+  // the neighbour loop's parts
   bool contact_pair(int, int, int &, double *, const double *, MohrContact &, MohrContactForce &,
                     double[3]) const;
   static void add_contact(int, int, bool, const MohrContactForce &, double **, double **);
@@ -84,6 +96,48 @@ class PairMohrContact : public PairGranHookeHistory {
   // the contact history of pair i-j as seen from i (nullptr: no contact)
   double *find_history(int, int, double *);
 };
+
+template <class Tally>
+void PairMohrContact::contact_loop(int iifrom, int iito, const double *pused, bool atomic, double **f,
+                                   double **torque, Tally &&tally)
+{
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double *special_lj = force->special_lj;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firstshear = fix_history->firstvalue;
+
+  MohrContact c;
+  c.update = !update->setupflag;
+  c.dt = update->dt;
+  MohrContactForce out;
+
+  for (int ii = iifrom; ii < iito; ii++) {
+    const int i = ilist[ii];
+    int *touch = firsttouch[i];
+    double *allshear = firstshear[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      int j = jlist[jj];
+      const double factor_lj = special_lj[sbmask(j)];
+      j &= NEIGHMASK;
+      if (factor_lj == 0.0) continue;    // bonded pair: the bond style acts
+
+      double del[3];
+      double *shear = &allshear[size_history * jj];
+      if (!contact_pair(i, j, touch[jj], shear, pused, c, out, del)) continue;
+      // j gets the opposite force and rolling torque, and its own sliding torque
+      const bool jtoo = newton_pair || j < nlocal;
+      if (pused) add_confinement(i, j, jtoo, c.r, out.fn, atomic);
+      add_contact(i, j, jtoo, out, f, torque);
+      if (evflag) tally(i, j, out, del);
+    }
+  }
+}
 
 }    // namespace LAMMPS_NS
 

@@ -74,45 +74,12 @@ void PairMohrContactOMP::compute(int eflag, int vflag)
 
 void PairMohrContactOMP::eval(int iifrom, int iito, ThrData *thr, const double *pused)
 {
-  double **f = thr->get_f();
-  double **torque = thr->get_torque();
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
-  const double *special_lj = force->special_lj;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  int **firsttouch = fix_history->firstflag;
-  double **firstshear = fix_history->firstvalue;
-
-  MohrContact c;
-  c.update = !update->setupflag;
-  c.dt = update->dt;
-  MohrContactForce out;
-
-  for (int ii = iifrom; ii < iito; ii++) {
-    const int i = ilist[ii];
-    int *touch = firsttouch[i];
-    double *allshear = firstshear[i];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      int j = jlist[jj];
-      const double factor_lj = special_lj[sbmask(j)];
-      j &= NEIGHMASK;
-      if (factor_lj == 0.0) continue;    // bonded pair: the bond style acts
-
-      double del[3];
-      double *shear = &allshear[size_history * jj];
-      if (!contact_pair(i, j, touch[jj], shear, pused, c, out, del)) continue;
-      const bool jtoo = newton_pair || j < nlocal;
-      if (pused) add_confinement(i, j, jtoo, c.r, out.fn, true);
-      add_contact(i, j, jtoo, out, f, torque);
-      if (evflag)
-        ev_tally_xyz_thr(this, i, j, nlocal, newton_pair, out.energy, 0.0, out.f[0], out.f[1], out.f[2], del[0],
-                         del[1], del[2], thr);
-    }
-  }
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  contact_loop(iifrom, iito, pused, true, thr->get_f(), thr->get_torque(),
+               [&](int i, int j, const MohrContactForce &out, const double *del) {
+                 ev_tally_xyz_thr(this, i, j, nlocal, newton_pair, out.energy, 0.0, out.f[0], out.f[1], out.f[2],
+                                  del[0], del[1], del[2], thr);
+               });
 }
 
 /* ---------------------------------------------------------------------- */
