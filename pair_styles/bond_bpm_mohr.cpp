@@ -293,23 +293,8 @@ void BondBPMMohr::add_confinement(double *csum, int i1, int i2, int nlocal, cons
                                   const double f[3], bool atomic) const
 {
   const double fn = f[0] * k.n[0] + f[1] * k.n[1] + f[2] * k.n[2];
-  if (!atomic) {
-    if (i1 < nlocal) csum[i1] += k.a1 * fn;
-    if (i2 < nlocal) csum[i2] += k.a2 * fn;
-    return;
-  }
-  if (i1 < nlocal) {
-#if defined(_OPENMP)
-#pragma omp atomic
-#endif
-    csum[i1] += k.a1 * fn;
-  }
-  if (i2 < nlocal) {
-#if defined(_OPENMP)
-#pragma omp atomic
-#endif
-    csum[i2] += k.a2 * fn;
-  }
+  if (i1 < nlocal) MohrCommon::add_shared(csum[i1], k.a1 * fn, atomic);
+  if (i2 < nlocal) MohrCommon::add_shared(csum[i2], k.a2 * fn, atomic);
 }
 
 /* ----------------------------------------------------------------------
@@ -421,29 +406,13 @@ double BondBPMMohr::bond_energy(const BondStep &st) const
 void BondBPMMohr::compute(int eflag, int vflag)
 {
   double *csum = compute_begin(eflag, vflag);
-
-  const int nbondlist = neighbor->nbondlist;
-  const int nlocal = atom->nlocal;
-  const int newton_bond = force->newton_bond;
-  const int shearupdate = update->setupflag ? 0 : 1;
-  const bool advice = update->setupflag != 0;
-  double w2max = 0.0;
-
-  for (int n = 0; n < nbondlist; n++) {
-    BondStep st;
-    if (!bond_step(n, shearupdate, advice, w2max, st)) continue;
-    if (st.failure) {
-      break_bond(n, st);
-      continue;
-    }
-    apply_force(st.i1, st.i2, nlocal, newton_bond, st.k, st.f, st.ft, atom->f, atom->torque);
-    if (csum) add_confinement(csum, st.i1, st.i2, nlocal, st.k, st.f, false);
-    if (evflag)
-      ev_tally_xyz(st.i1, st.i2, nlocal, newton_bond, bond_energy(st), st.f[0], st.f[1], st.f[2], st.k.del[0],
-                   st.k.del[1], st.k.del[2]);
-  }
-
-  compute_end(advice, w2max);
+  const int nlocal = atom->nlocal, newton_bond = force->newton_bond;
+  const double w2max =
+      bond_loop(0, neighbor->nbondlist, csum, false, atom->f, atom->torque, [&](const BondStep &st) {
+        ev_tally_xyz(st.i1, st.i2, nlocal, newton_bond, bond_energy(st), st.f[0], st.f[1], st.f[2], st.k.del[0],
+                     st.k.del[1], st.k.del[2]);
+      });
+  compute_end(w2max);
 }
 
 /* ----------------------------------------------------------------------
@@ -488,12 +457,12 @@ double *BondBPMMohr::compute_begin(int eflag, int vflag)
    before a restart file
 ------------------------------------------------------------------------- */
 
-void BondBPMMohr::compute_end(bool advice, double w2max)
+void BondBPMMohr::compute_end(double w2max)
 {
   if (hybrid_flag) fix_bond_history->uncompress_history();
   if (pair_confine) pair_confine->confinement_close();
 
-  if (advice) {
+  if (update->setupflag) {
     MPI_Allreduce(&w2max, &omega2_max, 1, MPI_DOUBLE, MPI_MAX, world);
     timestep_advice();
   }

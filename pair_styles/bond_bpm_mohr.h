@@ -16,6 +16,10 @@ BondStyle(bpm/mohr,BondBPMMohr);
 #include "bond_bpm.h"
 #include "mohr_bond_failure.h"
 
+#include "atom.h"
+#include "force.h"
+#include "update.h"
+
 #include <string>
 #include <vector>
 
@@ -94,7 +98,16 @@ class BondBPMMohr : public BondBPM {
     double f[3], ft[3];           // its force on i1 and the force's tangential part
   };
   double *compute_begin(int, int);
-  void compute_end(bool, double);
+  void compute_end(double);
+  // the bond loop of compute() over bonds [nfrom, nto) of the bond list,
+  // shared with bond bpm/mohr/omp (a thread's chunk): each bond's step, its
+  // failure (one thread at a time where atomic: it touches the atoms'
+  // arrays) or its force and torques into f and torque (the atoms' or a
+  // thread's), its a Fn into the confinement sums csum where open (atomic
+  // where threads share them), and tally(st) where evflag asks for the
+  // energy and virial; returns the largest Kn/m_eff at a setup, else 0
+  template <class Tally>
+  double bond_loop(int nfrom, int nto, double *csum, bool atomic, double **f, double **torque, Tally &&tally);
   bool bond_step(int, int, bool, double &, BondStep &);
   void break_bond(int, const BondStep &);
   double bond_energy(const BondStep &) const;
@@ -114,6 +127,37 @@ class BondBPMMohr : public BondBPM {
   void pack_fn(int, int, int);
   void pack_fs(int, int, int);
 };
+
+template <class Tally>
+double BondBPMMohr::bond_loop(int nfrom, int nto, double *csum, bool atomic, double **f, double **torque,
+                              Tally &&tally)
+{
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  const int shearupdate = update->setupflag ? 0 : 1;
+  const bool advice = update->setupflag != 0;
+  double w2max = 0.0;
+
+  for (int n = nfrom; n < nto; n++) {
+    BondStep st;
+    if (!bond_step(n, shearupdate, advice, w2max, st)) continue;
+    if (st.failure) {
+      if (atomic) {
+#if defined(_OPENMP)
+#pragma omp critical(bpm_mohr_atoms)
+#endif
+        break_bond(n, st);
+      } else {
+        break_bond(n, st);
+      }
+      continue;
+    }
+    apply_force(st.i1, st.i2, nlocal, newton_bond, st.k, st.f, st.ft, f, torque);
+    if (csum) add_confinement(csum, st.i1, st.i2, nlocal, st.k, st.f, atomic);
+    if (evflag) tally(st);
+  }
+  return w2max;
+}
 
 }    // namespace LAMMPS_NS
 

@@ -66,7 +66,7 @@ void BondBPMMohrOMP::compute(int eflag, int vflag)
     reduce_thr(this, eflag, vflag, thr);
   }
 
-  compute_end(update->setupflag != 0, w2max);
+  compute_end(w2max);
 }
 
 /* ----------------------------------------------------------------------
@@ -79,29 +79,11 @@ void BondBPMMohrOMP::compute(int eflag, int vflag)
 double BondBPMMohrOMP::eval(int nfrom, int nto, ThrData *thr, double *csum)
 {
   const int offset = thr->get_tid() * (atom->nlocal + atom->nghost);
+  const int nlocal = atom->nlocal, newton_bond = force->newton_bond;
   ThrTally t;
-  double **f = thr->get_f();
-  double **torque = thr->get_torque();
-  const int nlocal = atom->nlocal;
-  const int newton_bond = force->newton_bond;
-  const int shearupdate = update->setupflag ? 0 : 1;
-  const bool advice = update->setupflag != 0;
-  double w2max = 0.0;
-
-  for (int n = nfrom; n < nto; n++) {
-    BondStep st;
-    if (!bond_step(n, shearupdate, advice, w2max, st)) continue;
-    if (st.failure) {
-#if defined(_OPENMP)
-#pragma omp critical(bpm_mohr_atoms)
-#endif
-      break_bond(n, st);
-      continue;
-    }
-    apply_force(st.i1, st.i2, nlocal, newton_bond, st.k, st.f, st.ft, f, torque);
-    if (csum) add_confinement(csum, st.i1, st.i2, nlocal, st.k, st.f, true);
-    if (evflag) ev_tally_xyz_thr(st.i1, st.i2, nlocal, newton_bond, bond_energy(st), st.f, st.k.del, offset, t);
-  }
+  const double w2max = bond_loop(nfrom, nto, csum, true, thr->get_f(), thr->get_torque(), [&](const BondStep &st) {
+    ev_tally_xyz_thr(st.i1, st.i2, nlocal, newton_bond, bond_energy(st), st.f, st.k.del, offset, t);
+  });
   if (evflag) {
 #if defined(_OPENMP)
 #pragma omp critical(bpm_mohr_tally)

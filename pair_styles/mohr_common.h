@@ -107,6 +107,19 @@ inline void update_shear(double s[3], const double n[3], const double vt[3], dou
 Pair *contact_pair(Force *);
 Bond *mohr_bond(Force *);
 
+// x += v, atomically where OpenMP threads share x (the confinement sums)
+inline void add_shared(double &x, double v, bool atomic)
+{
+  if (atomic) {
+#if defined(_OPENMP)
+#pragma omp atomic
+#endif
+    x += v;
+  } else {
+    x += v;
+  }
+}
+
 }    // namespace MohrCommon
 }    // namespace LAMMPS_NS
 

@@ -178,22 +178,8 @@ void PairMohrContact::add_confinement(int i, int j, bool jtoo, double r, double 
 {
   const double *radius = atom->radius;
   const double half_overlap = 0.5 * (radius[i] + radius[j] - r);
-  const double ai = (radius[i] - half_overlap) * fn, aj = (radius[j] - half_overlap) * fn;
-  if (atomic) {
-#if defined(_OPENMP)
-#pragma omp atomic
-#endif
-    pacc[i] += ai;
-    if (jtoo) {
-#if defined(_OPENMP)
-#pragma omp atomic
-#endif
-      pacc[j] += aj;
-    }
-    return;
-  }
-  pacc[i] += ai;
-  if (jtoo) pacc[j] += aj;
+  MohrCommon::add_shared(pacc[i], (radius[i] - half_overlap) * fn, atomic);
+  if (jtoo) MohrCommon::add_shared(pacc[j], (radius[j] - half_overlap) * fn, atomic);
 }
 
 /* ----------------------------------------------------------------------
