@@ -21,6 +21,10 @@ printf 'q_peak_50MPa,args\n1,x\n' > bad/screen.csv
 python3 "$src/doc/results/gather_resistance.py" r.csv 'the law|res|-var c_crush 23e6' || fail "gather_resistance"
 grep -qx 'the law,-var c_crush 23e6,150 400,110.0,1.60,11.3,100-120,1.50-1.70,190.0 / 700.0,3.55 / 1.84' r.csv ||
   { fail "gather_resistance row"; cat r.csv; }
+# the same row from a specs file (@FILE: one spec a line, # comments skipped)
+printf '# the rows\n\nthe law|res|-var c_crush 23e6\n' > specs.txt
+python3 "$src/doc/results/gather_resistance.py" r2.csv @specs.txt || fail "gather_resistance @specs.txt"
+cmp -s r.csv r2.csv || { fail "gather_resistance @specs.txt row"; cat r2.csv; }
 python3 "$src/doc/results/gather_crush_references.py" c.csv 'lock 0.05|scr' || fail "gather_crush_references"
 grep -qx 'lock 0.05,136.2,0.77,103,182,0.110,-var c_crush 23e6 -var c_lock 0.05' c.csv ||
   { fail "gather_crush_references row"; cat c.csv; }
@@ -39,6 +43,9 @@ refused "expected NAME|WORKDIR" python3 "$src/doc/results/gather_crush_reference
 refused "expected one row with columns" python3 "$src/doc/results/gather_crush_references.py" x.csv 'b|bad'
 refused "nothere/resistance.csv: no such file" python3 "$src/doc/results/gather_resistance.py" x.csv 'n|nothere|'
 refused "expected NAME|WORKDIR|ARGS" python3 "$src/doc/results/gather_resistance.py" x.csv 'n|res'
+refused "nospecs.txt: cannot read the specs file" python3 "$src/doc/results/gather_resistance.py" x.csv @nospecs.txt
+: > empty.txt
+refused "no specs (an empty specs file?)" python3 "$src/doc/results/gather_resistance.py" x.csv @empty.txt
 printf 'RESULT triaxial_periodic pconf_Pa=200e3 phi_peak_deg=36.51 strain_at_peak=0.1734 phi_end_deg=35.2 ev_end=0.0412 ev_max=0.0433 e_end=0.7435\n' > tx.log
 python3 "$src/doc/results/gather_logs.py" t.csv '200 kPa|tx.log|-var pconf 200e3' || fail "gather_logs triaxial"
 grep -qx '200 kPa,-var pconf 200e3,200,36.5,0.173,35.2,0.0412,0.0433,0.7435' t.csv || { fail "gather_logs triaxial row"; cat t.csv; }
