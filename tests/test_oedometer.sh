@@ -10,7 +10,9 @@
 # same test on 2 ranks ends within 0.02 of the 1-rank void ratio at 10 MPa,
 # and grains made stronger by the crushing's size effect (s_crushm 1.5 with
 # s_crushd0 6 mm: 2-4 mm grains about 3.5 times stronger) compress less
-# than half as much by 10 MPa; (3) the deck's refusals.
+# than half as much by 10 MPa, and contact friction 0.5 with the rolling
+# spring 0.6 (s_rolleta: pair_coeff ... rollspring) lowers K0 at 1 MPa by
+# more than 0.05; (3) the deck's refusals.
 #   test_oedometer.sh <lmp> <decks-dir>
 lmp=$1 decks=$2
 source "$(dirname "${BASH_SOURCE[0]}")/scratch.sh" || exit 1
@@ -29,6 +31,7 @@ oedo=(-in "$decks/calibration/oedometer.in" -var decks "$decks" -var params "$de
 "$lmp" "${oedo[@]}" -var s_crush 0 -var out elastic.csv -screen none -log log_elastic
 mpirun -np 2 "$lmp" "${oedo[@]}" -var out crush2.csv -screen none -log log_crush2
 "$lmp" "${oedo[@]}" -var s_crushm 1.5 -var s_crushd0 0.006 -var out sized.csv -screen none -log log_sized
+"$lmp" "${oedo[@]}" -var s_muc 0.5 -var s_mur 0.6 -var s_rolleta 0.3 -var out spring.csv -screen none -log log_spring
 grep '^RESULT' log_crush | tail -n 1
 head -n 1 crush.csv | grep -q '^# vertical_stress_Pa void_ratio lateral_stress_Pa K0 vertical_strain broken_bonds' ||
   { echo "FAIL: oedometer.csv header: $(head -n 1 crush.csv)"; status=1; }
@@ -44,6 +47,12 @@ awk -v e0="$(field log_crush e_p0)" -v e10="$(field log_crush e_10MPa)" -v es="$
     printf "e at 10 MPa: %s, with crushsize 0.006 1.5: %s (limit: under half the compression)\n", e10, es
     exit !(e0 - es < (e0 - e10) / 2) }' ||
   { echo "FAIL: the crushing's size effect does not make the grains stronger"; status=1; }
+grep -q '^pair_coeff .* friction 0.5 rollspring 0.6 0.3 crush' log_spring ||
+  { echo "FAIL: s_rolleta did not make pair_coeff ... rollspring 0.6 0.3"; status=1; }
+awk -v k="$(field log_crush K0_1MPa)" -v ks="$(field log_spring K0_1MPa)" 'BEGIN {
+    printf "K0 at 1 MPa: %s, with contact friction 0.5 and the rolling spring 0.6: %s (limit: 0.05 lower)\n", k, ks
+    exit !(ks != "" && ks < k - 0.05) }' ||
+  { echo "FAIL: the friction and rolling spring do not lower K0"; status=1; }
 # refusals, each with its message
 refuse() {  # refuse <expected message> <lmp arguments...>
   local msg=$1; shift
