@@ -128,6 +128,7 @@ class MohrContactModel : protected Pointers {
   int nhistory() const { return any_rollspring ? MAXHISTORY : NHISTORY; }
   bool rolling_spring(MohrContact &c, double kn, double fn, double roll[3], double &energy) const;
   static double effective_mass(const MohrContact &c);
+  static void relative_rolling(const MohrContact &c, double wr[3]);
   static void transfer_history(const double *source, double *target, int n);
 
  private:
@@ -273,6 +274,16 @@ inline void MohrContactModel::damp(const MohrContact &c, const MohrStiffness &k,
   ft[2] -= gt * vt[2];
 }
 
+// the relative rolling rate w_r = (w_i - w_j) - ((w_i - w_j).n) n of a
+// contact (twisting about the normal is not rolling)
+inline void MohrContactModel::relative_rolling(const MohrContact &c, double wr[3])
+{
+  const double *n = c.n;
+  for (int k = 0; k < 3; k++) wr[k] = c.wi[k] - c.wj[k];
+  const double wn = wr[0] * n[0] + wr[1] * n[1] + wr[2] * n[2];
+  for (int k = 0; k < 3; k++) wr[k] -= wn * n[k];
+}
+
 /* ----------------------------------------------------------------------
    rolling friction (Ai et al. 2011, Powder Technol. 206, model A): on the
    relative rolling rate w_r = (w_i - w_j) - ((w_i - w_j).n) n the torque
@@ -287,13 +298,8 @@ inline bool MohrContactModel::rolling_torque(const MohrContact &c, double fn, do
 {
   const double mur = pmur[c.itype][c.jtype];
   if (!(mur > 0.0)) return false;
-  const double *n = c.n;
   double wr[3];
-  for (int k = 0; k < 3; k++) wr[k] = c.wi[k] - c.wj[k];
-  const double wn = wr[0] * n[0] + wr[1] * n[1] + wr[2] * n[2];
-  wr[0] -= wn * n[0];
-  wr[1] -= wn * n[1];
-  wr[2] -= wn * n[2];
+  relative_rolling(c, wr);
   const double wmag = std::sqrt(wr[0] * wr[0] + wr[1] * wr[1] + wr[2] * wr[2]);
   if (!(wmag > 0.0)) return false;
   constexpr double INERTIA = 0.4;    // solid sphere: I = 0.4 m R^2
@@ -323,13 +329,10 @@ inline bool MohrContactModel::rolling_torque(const MohrContact &c, double fn, do
 inline bool MohrContactModel::rolling_spring(MohrContact &c, double kn, double fn, double roll[3],
                                              double &energy) const
 {
-  energy = 0.0;
   const double mur = pmur[c.itype][c.jtype];
   const double *n = c.n;
   double wr[3];
-  for (int k = 0; k < 3; k++) wr[k] = c.wi[k] - c.wj[k];
-  const double wn = wr[0] * n[0] + wr[1] * n[1] + wr[2] * n[2];
-  for (int k = 0; k < 3; k++) wr[k] -= wn * n[k];
+  relative_rolling(c, wr);
 
   const double rstar = c.radi * c.radj / (c.radi + c.radj);
   const double kr = 2.25 * kn * mur * mur * rstar * rstar;

@@ -65,6 +65,13 @@ class BondMohrTest : public LAMMPSTest {
   double fy(int tag) { return lmp->atom->f[local(tag)][1]; }
   double broken(int k) { return compute_vector("nb", k); }
   int dim = 0;
+  // the pair's per-type-pair coefficient of this name for types 1 1 (extract)
+  double coeff(const char *name)
+  {
+    auto *a = static_cast<double **>(lmp->force->pair->extract(name, dim));
+    EXPECT_NE(a, nullptr) << name;
+    return a ? a[1][1] : -1.0;
+  }
 
   // break the bond in tension, push the pair back into compression by c,
   // then slide: the tangential force saturates at mu |Fn| = mu Kn c (Eq. 6)
@@ -486,7 +493,6 @@ TEST_F(BondMohrTest, RollingSpringTorqueByHand)
   command("set atom 1 omega 0 0 " + fmtd(100 * w));
   command("run 1 post no");
   EXPECT_NEAR(torque_z(1), -mcap, 1e-9 * mcap);
-  // the spring turns with the contact plane: a moment about the normal is not kept
   command("set atom 1 omega 0 0 0");
   // the history (the spring's moment) and eta_r survive a restart file
   const std::string rfile = "rollspring_" + std::to_string(::getpid()) + ".restart";
@@ -703,11 +709,6 @@ TEST_F(BondMohrTest, CrushSizeMakesSmallerGrainsStronger)
 TEST_F(BondMohrTest, Layout2RestartReadsWithoutCrushSize)
 {
   command(std::string("read_restart ") + FIXTURES + "/restart/mohr_contact_layout2.restart");
-  auto coeff = [&](const char *name) {
-    auto *a = static_cast<double **>(lmp->force->pair->extract(name, dim));
-    EXPECT_NE(a, nullptr) << name;
-    return a ? a[1][1] : -1.0;
-  };
   EXPECT_DOUBLE_EQ(coeff("crush"), 50.0);
   EXPECT_DOUBLE_EQ(coeff("harden"), 3.0);
   EXPECT_DOUBLE_EQ(coeff("confine"), 0.5);
@@ -722,11 +723,6 @@ TEST_F(BondMohrTest, Layout2RestartReadsWithoutCrushSize)
 TEST_F(BondMohrTest, Layout3RestartReadsWithoutRollSpring)
 {
   command(std::string("read_restart ") + FIXTURES + "/restart/mohr_contact_layout3.restart");
-  auto coeff = [&](const char *name) {
-    auto *a = static_cast<double **>(lmp->force->pair->extract(name, dim));
-    EXPECT_NE(a, nullptr) << name;
-    return a ? a[1][1] : -1.0;
-  };
   EXPECT_DOUBLE_EQ(coeff("mu_r"), 0.3);
   EXPECT_DOUBLE_EQ(coeff("crush_d0"), 0.01);
   EXPECT_DOUBLE_EQ(coeff("crush_m"), 0.5);
